@@ -14,7 +14,7 @@ use crate::output::summary::{
     TimingSummary,
 };
 use crate::output::{Frame, OutputSink, RunStatus, Snapshot};
-use crate::sim::Simulation;
+use crate::sim::{advisor, Simulation};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunOptions {
@@ -32,6 +32,8 @@ pub struct RunOptions {
 pub struct RunOutcome {
     pub summary: Summary,
     pub exit_code: i32,
+    /// Warnings printed while running (for the summary).
+    pub warnings: Vec<String>,
 }
 
 struct Pacing {
@@ -124,7 +126,9 @@ pub fn run_with_inputs(
     let mut last = None;
     let mut end: (SummaryStatus, Option<String>, i32) = (SummaryStatus::Completed, None, 0);
     let mut last_progress = Instant::now();
+    let mut warnings = Vec::new();
     loop {
+        warn_once_of_rank_deficiency(sim, &mut warnings);
         // Outputs due at the current time (the initial state included).
         let t = sim.time();
         let due: Vec<usize> = (0..sinks.len())
@@ -239,6 +243,21 @@ pub fn run_with_inputs(
     RunOutcome {
         summary,
         exit_code: end.2,
+        warnings,
+    }
+}
+
+/// Print the rank-deficiency warning when the simulation first meets a
+/// dependent constraint equation (once per run: `warnings` holds only
+/// this warning).
+fn warn_once_of_rank_deficiency(sim: &Simulation, warnings: &mut Vec<String>) {
+    if !warnings.is_empty() {
+        return;
+    }
+    if let Some(r) = &sim.stats.rank_deficiency {
+        let w = advisor::rank_deficiency_warning(r);
+        eprintln!("flexdyn: warning: {w}");
+        warnings.push(w);
     }
 }
 

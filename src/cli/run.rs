@@ -97,6 +97,7 @@ pub(super) fn run(args: &RunArgs) -> Result<i32> {
             runner::run_with_inputs(&mut sim, &options, &mut sinks, &mut inputs, &stop)
         }
     };
+    warnings.append(&mut outcome.warnings);
     let found = advisor::run_warnings(&sim.model, &sim.stats);
     for w in &found {
         eprintln!("flexdyn: warning: {w}");

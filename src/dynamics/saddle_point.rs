@@ -66,6 +66,7 @@ pub fn factor_schur(ws: &mut Workspace) -> bool {
         schur,
         pairs,
         rank_deficient_evaluations,
+        dependent_equations,
         ..
     } = ws;
     for (blk, z) in blocks.iter().zip(l_inv_gt.iter_mut()) {
@@ -108,6 +109,7 @@ pub fn factor_schur(ws: &mut Workspace) -> bool {
     let rank_deficient = schur.dropped > empty;
     if rank_deficient {
         *rank_deficient_evaluations += 1;
+        *dependent_equations = schur.dropped - empty;
     }
     rank_deficient
 }

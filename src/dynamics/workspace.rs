@@ -69,6 +69,8 @@ pub struct Workspace {
     pub lagged_loads: LaggedLoads,
     /// Evaluations in which a dependent constraint equation was dropped.
     pub rank_deficient_evaluations: u64,
+    /// Dependent equations dropped in the last rank-deficient evaluation.
+    pub dependent_equations: usize,
     /// Right-hand side evaluations (calls of `forward`).
     pub evaluations: u64,
 }
@@ -204,6 +206,7 @@ impl Workspace {
             lambda: DVector::zeros(m),
             lagged_loads: LaggedLoads::new(nv, m),
             rank_deficient_evaluations: 0,
+            dependent_equations: 0,
             evaluations: 0,
             layout,
         }

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use crate::model::{DriveKind, Effect, FlexibleBody, Model, Profile, Signal};
 
-use super::RunStats;
+use super::{RankDeficiency, RunStats};
 
 /// Fraction of the beam length beyond which the deformation-dependent
 /// inertia terms are no longer negligible.
@@ -110,4 +110,21 @@ pub fn run_warnings(model: &Model, stats: &RunStats) -> Vec<String> {
         }
     }
     out
+}
+
+/// The one warning of a rank-deficient constraint set (kkt.rs: dependent
+/// equations are dropped with multiplier 0; the independent ones imply them).
+pub fn rank_deficiency_warning(r: &RankDeficiency) -> String {
+    let when = if r.step == 0 {
+        "at the initial state".to_string()
+    } else {
+        format!("first at t = {:.6} s (step {})", r.time, r.step)
+    };
+    format!(
+        "the constraint equations are rank-deficient {when}: {} dependent equation(s) dropped \
+         (redundant constraints, or a singular configuration such as a dead point); the motion \
+         follows the independent equations, and the dropped equations' multipliers are reported as 0 \
+         (summary: rank_deficient_evaluations)",
+        r.dependent
+    )
 }

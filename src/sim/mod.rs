@@ -42,6 +42,20 @@ pub struct RunStats {
     pub max_tip_displacement: Vec<f64>,
     /// Gauss–Newton iterations of the last position projection.
     pub projection_iterations: u32,
+    /// The first step after which the constraint equations were found
+    /// rank-deficient (redundant or singular), if any.
+    pub rank_deficiency: Option<RankDeficiency>,
+}
+
+/// Where a rank-deficient constraint set was first met.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RankDeficiency {
+    /// Time and step at the end of the step in which it was met (step 0:
+    /// the initial state).
+    pub time: f64,
+    pub step: u64,
+    /// Dependent equations dropped there.
+    pub dependent: usize,
 }
 
 pub struct Simulation {
@@ -97,6 +111,7 @@ impl Simulation {
                 energy_max_drift: 0.0,
                 max_tip_displacement: vec![0.0; nflex],
                 projection_iterations: 0,
+                rank_deficiency: None,
             },
             initial_state: state.clone(),
             highest_frequency,
@@ -110,6 +125,7 @@ impl Simulation {
         };
         sim.monitor(false);
         let snap = sim.observe().map_err(|d| d.message)?;
+        sim.note_rank_deficiency();
         sim.unwrapped = snap.joints.iter().map(|j| j.position).collect();
         sim.ws.lagged_loads.clear();
         Ok(sim)
@@ -153,6 +169,8 @@ impl Simulation {
         self.stats.residual_velocity_max = 0.0;
         self.stats.energy_max_drift = 0.0;
         self.stats.max_tip_displacement.fill(0.0);
+        self.stats.rank_deficiency = None;
+        self.ws.rank_deficient_evaluations = 0;
     }
 
     /// Set the effort of a `command`-driven joint (from `joint_commands`);
@@ -252,6 +270,7 @@ impl Simulation {
             }
             update_constraints(&self.model, self.state.t, &mut self.ws);
         }
+        self.note_rank_deficiency();
         let c = &self.ws.constraints;
         self.stats.residual_position_max = self.stats.residual_position_max.max(c.g.amax());
         self.stats.residual_velocity_max = self.stats.residual_velocity_max.max(c.gdot.amax());
@@ -269,6 +288,17 @@ impl Simulation {
         }
     }
 
+    /// Record where the constraint equations were first found dependent.
+    fn note_rank_deficiency(&mut self) {
+        if self.stats.rank_deficiency.is_none() && self.ws.rank_deficient_evaluations > 0 {
+            self.stats.rank_deficiency = Some(RankDeficiency {
+                time: self.state.t,
+                step: self.stats.steps,
+                dependent: self.ws.dependent_equations,
+            });
+        }
+    }
+
     /// Everything a run reports at the current state (one extra evaluation
     /// of the equations of motion for the multipliers), with continuous
     /// joints unwrapped.
@@ -282,7 +312,7 @@ impl Simulation {
         }
         let mut snap = snapshot(&self.model, &self.state, &self.ws);
         let mut k = 0;
-        for (ji, joint) in self.model.joints.iter().enumerate() {
+        for joint in &self.model.joints {
             if !joint.kind.has_coordinate() {
                 continue;
             }
@@ -293,7 +323,6 @@ impl Simulation {
                     - std::f64::consts::PI;
                 snap.joints[k].position = prev + d;
             }
-            let _ = ji;
             self.unwrapped[k] = snap.joints[k].position;
             k += 1;
         }

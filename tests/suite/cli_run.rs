@@ -67,6 +67,54 @@ fn double_pendulum_run_writes_the_summary_of_the_contract() {
     assert!(j["energy"]["max_drift"].as_f64().unwrap() < 1e-6);
 }
 
+/// Redundant constraints (Bricard's sixth joint) give exactly one warning,
+/// printed when met and kept in the summary; a regular mechanism gives none.
+#[test]
+fn a_rank_deficient_constraint_set_is_warned_of_once() {
+    let warned = |scene: &str| {
+        let s = temp(&format!("{scene}-rank.json"));
+        let out = flexdyn(&[
+            "run",
+            &repo(&format!("config/scenes/{scene}.yaml")),
+            "--no-ros",
+            "--no-record",
+            "--quiet",
+            "--duration",
+            "0.2",
+            "--summary",
+            &s.to_string_lossy(),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{scene}");
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        let j = summary(&s);
+        let in_summary: Vec<String> = j["warnings"]
+            .as_array()
+            .expect("warnings")
+            .iter()
+            .filter_map(|w| w.as_str())
+            .filter(|w| w.contains("rank-deficient"))
+            .map(str::to_string)
+            .collect();
+        let printed = stderr.matches("rank-deficient").count();
+        assert_eq!(printed, in_summary.len(), "{scene}: {stderr}");
+        (
+            in_summary,
+            j["solver"]["rank_deficient_evaluations"].as_u64(),
+        )
+    };
+    let (w, evaluations) = warned("bricard");
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].contains("at the initial state") && w[0].contains("1 dependent equation"),
+        "{}",
+        w[0]
+    );
+    assert!(evaluations.unwrap() > 100, "{evaluations:?}");
+    let (w, evaluations) = warned("double_pendulum");
+    assert!(w.is_empty(), "{w:?}");
+    assert_eq!(evaluations, Some(0));
+}
+
 #[test]
 fn embedded_default_scene_runs_without_arguments() {
     let s = temp("default.json");
