@@ -127,11 +127,17 @@ fn write_summary(out: &mut String, loaded: &Loaded) -> std::fmt::Result {
             .modes
             .damping_ratio
             .map_or(String::new(), |z| format!(", damping ratio {z}"));
+        let plane = f
+            .body
+            .modes
+            .plane
+            .map_or(String::new(), |p| format!(", plane {}", p.as_str()));
         writeln!(
             out,
-            "  {} ({}{}, {} nodes): {} Hz",
+            "  {} ({}{}{}, {} nodes): {} Hz",
             f.link,
             f.body.modes.reference.as_str(),
+            plane,
             damping,
             f.body.node_stations.len(),
             freqs.join(", ")

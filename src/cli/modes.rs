@@ -18,6 +18,9 @@ pub struct LinkModes {
     pub link: String,
     /// clamped | free
     pub reference: String,
+    /// xy | xz | yz when only the modes in that plane are kept.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plane: Option<&'static str>,
     /// kg, beam and point masses
     pub mass: f64,
     pub frequencies_hz: Vec<f64>,
@@ -39,6 +42,7 @@ pub fn report(loaded: &Loaded) -> ModesReport {
             .map(|f| LinkModes {
                 link: f.link.clone(),
                 reference: f.body.modes.reference.as_str().to_string(),
+                plane: f.body.modes.plane.map(|p| p.as_str()),
                 mass: f.body.integrals.mass,
                 frequencies_hz: f.body.frequencies_hz(),
                 damping_ratio: f.body.modes.damping_ratio,
@@ -61,7 +65,11 @@ pub(super) fn run(args: &ModesArgs) -> Result<()> {
         println!("no flexible links");
     }
     for link in &report.links {
-        println!("{} ({}, {:.6} kg):", link.link, link.reference, link.mass);
+        let plane = link.plane.map_or(String::new(), |p| format!(", plane {p}"));
+        println!(
+            "{} ({}{plane}, {:.6} kg):",
+            link.link, link.reference, link.mass
+        );
         for (i, f) in link.frequencies_hz.iter().enumerate() {
             println!("  mode {:>2}: {:>12.4} Hz", i + 1, f);
         }

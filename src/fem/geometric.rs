@@ -187,6 +187,7 @@ mod tests {
                 count,
                 reference: ModalReference::Clamped,
                 damping_ratio: None,
+                plane: None,
             };
             let flex = reduce_beam(&beam, &modes).unwrap();
             let k = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(

@@ -11,7 +11,8 @@ use roxmltree::{Document, Node};
 use super::xml::{self, Attributes};
 use crate::error::Result;
 use crate::model::{
-    BeamAxis, BeamSpec, JointKind, Material, ModalReference, ModesSpec, PointMass, Section,
+    BeamAxis, BeamSpec, JointKind, Material, ModalPlane, ModalReference, ModesSpec, PointMass,
+    Section,
 };
 
 /// The names of the extension elements, as direct children of `<robot>`.
@@ -283,7 +284,11 @@ fn read_section(file: &Path, node: Node) -> Result<Section> {
 
 fn read_modes(file: &Path, node: Node) -> Result<ModesSpec> {
     let at = Attributes::new(file, node);
-    allow_attributes(file, node, &["count", "reference", "damping_ratio"])?;
+    allow_attributes(
+        file,
+        node,
+        &["count", "reference", "damping_ratio", "plane"],
+    )?;
     let count = at.count("count")?;
     let reference = match node.attribute("reference").unwrap_or("clamped") {
         "clamped" => ModalReference::Clamped,
@@ -300,10 +305,18 @@ fn read_modes(file: &Path, node: Node) -> Result<ModesSpec> {
             return Err(at.error(format!("damping_ratio must be ≥ 0, got {z}")));
         }
     }
+    let plane =
+        match node.attribute("plane") {
+            None => None,
+            Some(text) => Some(ModalPlane::parse(text).ok_or_else(|| {
+                at.error(format!("unknown plane '{text}' (expected xy, xz or yz)"))
+            })?),
+        };
     Ok(ModesSpec {
         count,
         reference,
         damping_ratio,
+        plane,
     })
 }
 

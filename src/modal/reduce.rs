@@ -1,11 +1,11 @@
 //! Modal reduction of a meshed beam into a `FlexibleBody`.
 
-use nalgebra::{DMatrix, Matrix3xX};
+use nalgebra::{DMatrix, Matrix3, Matrix3xX};
 
 use super::eigen::generalized_eigen;
 use super::integrals::{modal_integrals, rotate_integrals};
 use crate::fem::{assemble, geometric_stiffness, shape_integrals};
-use crate::model::{BeamSpec, FlexibleBody, ModalReference, ModesSpec};
+use crate::model::{BeamAxis, BeamSpec, FlexibleBody, ModalPlane, ModalReference, ModesSpec};
 
 /// Free-free: the six rigid-body eigenvalues must be below this fraction of
 /// the first elastic eigenvalue ω₁² (they are round-off, ~1e-12 of it).
@@ -21,7 +21,9 @@ const RIGID_EIGENVALUE_RATIO: f64 = 1e-6;
 ///   definite);
 /// * `Free`: all DOFs; the 6 lowest eigenpairs are the rigid-body modes
 ///   (checked to be ≈ 0) and dropped, so the kept modes are M-orthogonal to
-///   rigid motion (mean-axis conditions to first order).
+///   rigid motion (mean-axis conditions to first order);
+/// * with a `plane`, only the in-plane DOFs of each node (3 rigid-body
+///   modes when free).
 ///
 /// Each mode is scaled to aᵀ M a = 1 and signed so that its largest-magnitude
 /// translation component (the first one, on ties) is positive. Outputs are in
@@ -38,31 +40,47 @@ pub fn reduce_beam(beam: &BeamSpec, modes: &ModesSpec) -> Result<FlexibleBody, S
     }
     let fe = assemble(beam)?;
     let n_f = fe.mesh.dof_count();
-    let max = n_f - 6;
+    let r = beam.axis.beam_to_link();
+    // The reduced DOF set: node 0 removed when clamped, the out-of-plane
+    // DOFs of every node removed for a plane; `skip` rigid-body modes of a
+    // free beam (6 in 3-D, 3 in a plane).
+    let first_dof = match modes.reference {
+        ModalReference::Clamped => 6,
+        ModalReference::Free => 0,
+    };
+    let in_plane = match modes.plane {
+        None => [true; 6],
+        Some(plane) => in_plane_dofs(plane, &r, beam.axis)?,
+    };
+    let kept: Vec<usize> = (first_dof..n_f).filter(|i| in_plane[i % 6]).collect();
+    let skip = match (modes.reference, modes.plane) {
+        (ModalReference::Clamped, _) => 0,
+        (ModalReference::Free, None) => 6,
+        (ModalReference::Free, Some(_)) => 3,
+    };
+    let max = kept.len() - skip;
     if modes.count == 0 {
         return Err("modes count must be at least 1".into());
     }
     if modes.count > max {
+        let what = modes
+            .plane
+            .map_or(String::new(), |p| format!(" in plane {}", p.as_str()));
         return Err(format!(
-            "modes count {} exceeds the {max} elastic degrees of freedom of this mesh (maximum {max})",
+            "modes count {} exceeds the {max} elastic degrees of freedom{what} of this mesh (maximum {max})",
             modes.count
         ));
     }
-    let (first_dof, skip) = match modes.reference {
-        ModalReference::Clamped => (6, 0),
-        ModalReference::Free => (0, 6),
-    };
-    let n = n_f - first_dof;
-    let k = fe
-        .stiffness
-        .view((first_dof, first_dof), (n, n))
-        .into_owned();
-    let m = fe.mass.view((first_dof, first_dof), (n, n)).into_owned();
+    let k = fe.stiffness.select_rows(&kept).select_columns(&kept);
+    let m = fe.mass.select_rows(&kept).select_columns(&kept);
     let (lambda, vectors) = generalized_eigen(&k, &m)?;
     check_spectrum(&lambda, skip)?;
     let mut b_m = DMatrix::zeros(n_f, modes.count);
-    b_m.view_mut((first_dof, 0), (n, modes.count))
-        .copy_from(&vectors.columns(skip, modes.count));
+    for (row, &dof) in kept.iter().enumerate() {
+        for c in 0..modes.count {
+            b_m[(dof, c)] = vectors[(row, skip + c)];
+        }
+    }
     for mut col in b_m.column_iter_mut() {
         if sign_reference(col.as_slice()) < 0.0 {
             col.neg_mut();
@@ -72,7 +90,6 @@ pub fn reduce_beam(beam: &BeamSpec, modes: &ModesSpec) -> Result<FlexibleBody, S
         .iter()
         .map(|l| l.sqrt())
         .collect();
-    let r = beam.axis.beam_to_link();
     let integrals = rotate_integrals(&modal_integrals(&shape_integrals(&fe), &b_m), &r);
     let geometric_stiffness =
         geometric_stiffness(&fe, &beam.stations).map(|k| b_m.transpose() * k * &b_m);
@@ -91,6 +108,27 @@ pub fn reduce_beam(beam: &BeamSpec, modes: &ModesSpec) -> Result<FlexibleBody, S
         integrals,
         geometric_stiffness,
     })
+}
+
+/// Which of a node's six beam-frame DOFs (u_x, u_y, u_z, θ_x, θ_y, θ_z)
+/// deform in `plane`: with the plane normal along beam axis k ∈ {y, z},
+/// the translations other than u_k and the rotation θ_k about the normal.
+/// A straight beam with principal section axes decouples them exactly from
+/// the out-of-plane DOFs (u_k, torsion θ_x, the other bending rotation).
+fn in_plane_dofs(plane: ModalPlane, r: &Matrix3<f64>, axis: BeamAxis) -> Result<[bool; 6], String> {
+    let normal = r.transpose() * plane.normal();
+    let k = (1..3).find(|&k| normal[k].abs() == 1.0).ok_or_else(|| {
+        format!(
+            "modes plane {} does not contain the beam axis {}",
+            plane.as_str(),
+            axis.as_str()
+        )
+    })?;
+    let mut dofs = [true; 6];
+    dofs[k] = false;
+    dofs[3] = false;
+    dofs[3 + (3 - k)] = false;
+    Ok(dofs)
 }
 
 /// The eigenvalues λ = ω² (ascending) must be positive from index `skip` on

@@ -12,6 +12,14 @@ pub enum BeamAxis {
 }
 
 impl BeamAxis {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BeamAxis::X => "x",
+            BeamAxis::Y => "y",
+            BeamAxis::Z => "z",
+        }
+    }
+
     /// Rotation from beam-local axes (x along the beam, y the section `width`
     /// direction, z the section `height` direction) to link-frame axes. The map
     /// is the cyclic permutation, so axis="x" is the identity, axis="y" sends

@@ -22,12 +22,52 @@ impl ModalReference {
     }
 }
 
-/// `<modes count=".." reference=".." damping_ratio=".."/>`.
+/// A plane of the link frame holding the beam axis (`<modes plane="xy">`):
+/// only the modes that deform in it are kept (axial and in-plane bending),
+/// so a planar mechanism spends its mode count on the motion it can have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModalPlane {
+    Xy,
+    Xz,
+    Yz,
+}
+
+impl ModalPlane {
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "xy" => Some(ModalPlane::Xy),
+            "xz" => Some(ModalPlane::Xz),
+            "yz" => Some(ModalPlane::Yz),
+            _ => None,
+        }
+    }
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModalPlane::Xy => "xy",
+            ModalPlane::Xz => "xz",
+            ModalPlane::Yz => "yz",
+        }
+    }
+
+    /// Unit normal of the plane, link frame.
+    pub fn normal(self) -> Vector3<f64> {
+        match self {
+            ModalPlane::Xy => Vector3::z(),
+            ModalPlane::Xz => Vector3::y(),
+            ModalPlane::Yz => Vector3::x(),
+        }
+    }
+}
+
+/// `<modes count=".." reference=".." damping_ratio=".." plane=".."/>`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModesSpec {
     pub count: usize,
     pub reference: ModalReference,
     pub damping_ratio: Option<f64>,
+    /// Keep only the modes in this plane (None: all 3-D modes).
+    pub plane: Option<ModalPlane>,
 }
 
 /// Inertia shape integrals of one body in its reference frame (physics.md §2),

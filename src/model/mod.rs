@@ -16,7 +16,7 @@ pub use body::{Body, RigidInertia};
 pub use drive::{Drive, DriveKind, Linear, Profile, ProfileSample, Signal, Sine, SpinUp};
 pub use effects::{Effect, EffectSet};
 pub use flexible::{
-    FlexibleBody, GeometricStiffness, InertiaShapeIntegrals, ModalReference, ModesSpec,
+    FlexibleBody, GeometricStiffness, InertiaShapeIntegrals, ModalPlane, ModalReference, ModesSpec,
     StationStiffness,
 };
 pub use joint::{Attachment, Joint, JointKind, JointLimit};

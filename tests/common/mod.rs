@@ -135,8 +135,18 @@ pub fn steel_beam_with_stations(
         count: modes,
         reference: ModalReference::Clamped,
         damping_ratio: None,
+        plane: None,
     };
-    let flex = flexdyn::modal::reduce_beam(&beam, &spec).expect("beam reduces");
+    beam_body(name, &beam, &spec)
+}
+
+/// A flexible body of `beam` reduced to the modes of `spec`.
+pub fn beam_body(
+    name: &str,
+    beam: &flexdyn::model::BeamSpec,
+    spec: &flexdyn::model::ModesSpec,
+) -> Body {
+    let flex = flexdyn::modal::reduce_beam(beam, spec).expect("beam reduces");
     let ig = &flex.integrals;
     Body {
         name: name.into(),
@@ -166,6 +176,21 @@ pub fn flexible_pendulum(modes: usize, youngs_scale: f64) -> Model {
         effects: EffectSet::default_set(),
         gravity: Vector3::new(0.0, -9.81, 0.0),
     }
+}
+
+/// `flexible_pendulum` with only the modes in the swing plane xy
+/// (`<modes plane="xy">`): axial and in-plane bending.
+pub fn flexible_pendulum_in_plane(modes: usize) -> Model {
+    use flexdyn::model::{ModalPlane, ModalReference, ModesSpec};
+    let mut model = flexible_pendulum(modes, 1.0);
+    let spec = ModesSpec {
+        count: modes,
+        reference: ModalReference::Clamped,
+        damping_ratio: None,
+        plane: Some(ModalPlane::Xy),
+    };
+    model.bodies[0] = beam_body("beam", &steel_beam_spec(1.0, 16, 1.0, vec![]), &spec);
+    model
 }
 
 /// The flexible pendulum with a 1 kg point mass held at the beam tip by a

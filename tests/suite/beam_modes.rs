@@ -6,7 +6,8 @@ use std::f64::consts::PI;
 use flexdyn::fem::{assemble, Mesh};
 use flexdyn::modal::{generalized_eigen, reduce_beam};
 use flexdyn::model::{
-    BeamAxis, BeamSpec, FlexibleBody, Material, ModalReference, ModesSpec, PointMass, Section,
+    BeamAxis, BeamSpec, FlexibleBody, Material, ModalPlane, ModalReference, ModesSpec, PointMass,
+    Section,
 };
 
 const E: f64 = 2.1e11;
@@ -44,6 +45,7 @@ fn modes(count: usize, reference: ModalReference) -> ModesSpec {
         count,
         reference,
         damping_ratio: None,
+        plane: None,
     }
 }
 
@@ -370,6 +372,72 @@ fn mesh_adds_stations_and_point_masses() {
     let body = reduce_beam(&beam, &modes(3, ModalReference::Clamped)).expect("reduce");
     assert_eq!(body.node_at(0.3), Some(2));
     assert_eq!(body.tip_node(), 6);
+}
+
+/// `<modes plane=..>`: the in-plane modes of a straight beam are exactly
+/// the axial and in-plane bending modes of the 3-D set (they decouple), for
+/// both references, and move no out-of-plane DOF.
+#[test]
+fn plane_keeps_exactly_the_in_plane_modes_of_the_3d_set() {
+    let beam = steel_beam(
+        Section::Rectangle {
+            width: 0.03,
+            height: 0.02,
+        },
+        16,
+    );
+    let cases = [
+        (ModalPlane::Xy, Kind::BendY, 2, [3, 4]),
+        (ModalPlane::Xz, Kind::BendZ, 1, [3, 5]),
+    ];
+    for reference in [ModalReference::Clamped, ModalReference::Free] {
+        let all = reduce_beam(&beam, &modes(30, reference)).expect("3-D modes");
+        for (plane, bending, out_t, out_r) in &cases {
+            let expected = frequencies_of(&all, |k| k == bending || *k == Kind::Axial);
+            let spec = ModesSpec {
+                plane: Some(*plane),
+                ..modes(6, reference)
+            };
+            let planar = reduce_beam(&beam, &spec).expect("planar modes");
+            for (j, w) in planar.omega.iter().enumerate() {
+                let f = w / (2.0 * PI);
+                assert!(
+                    rel(f, expected[j]) < 1e-9,
+                    "{reference:?} {plane:?} mode {j}: {f} Hz against {} Hz",
+                    expected[j]
+                );
+                let out = content(&planar, false, *out_t, j)
+                    + content(&planar, true, out_r[0] - 3, j)
+                    + content(&planar, true, out_r[1] - 3, j);
+                assert_eq!(out, 0.0, "{plane:?} mode {j} moves out of plane");
+            }
+        }
+    }
+}
+
+#[test]
+fn plane_must_hold_the_beam_axis_and_bounds_the_count() {
+    let mut beam = steel_beam(Section::Circle { radius: 0.01 }, 2);
+    let spec = |count, plane| ModesSpec {
+        plane: Some(plane),
+        ..modes(count, ModalReference::Clamped)
+    };
+    let err = reduce_beam(&beam, &spec(1, ModalPlane::Yz)).expect_err("yz ∌ x");
+    assert!(
+        err.contains("plane yz") && err.contains("beam axis x"),
+        "{err}"
+    );
+    // Clamped, 2 elements: 2 free nodes × 3 in-plane DOFs.
+    let err = reduce_beam(&beam, &spec(7, ModalPlane::Xy)).expect_err("7 of 6");
+    assert!(
+        err.contains("in plane xy") && err.contains("maximum 6"),
+        "{err}"
+    );
+    assert!(reduce_beam(&beam, &spec(6, ModalPlane::Xy)).is_ok());
+    beam.axis = BeamAxis::Y;
+    assert!(reduce_beam(&beam, &spec(2, ModalPlane::Yz)).is_ok());
+    let err = reduce_beam(&beam, &spec(1, ModalPlane::Xz)).expect_err("xz ∌ y");
+    assert!(err.contains("beam axis y"), "{err}");
 }
 
 #[test]

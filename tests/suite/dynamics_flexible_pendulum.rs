@@ -16,7 +16,7 @@ struct Run {
     deflection: Vec<(f64, f64)>,
 }
 
-fn run(modes: usize) -> Run {
+fn run(model: flexdyn::model::Model) -> Run {
     let config = SolverConfig {
         method: Method::Rk4,
         step: 1e-4,
@@ -25,7 +25,6 @@ fn run(modes: usize) -> Run {
             max_iterations: 10,
         },
     };
-    let model = common::flexible_pendulum(modes, 1.0);
     let mut sim = Simulation::new(model, config, &InitialConditions::default()).expect("assembles");
     let mut chord_prev = 0.0;
     let mut out = Run {
@@ -87,8 +86,9 @@ fn frequency_and_peak(series: &[(f64, f64)]) -> (f64, f64) {
     (frequency, peak)
 }
 
-fn check(modes: usize, peak_tolerance: f64) {
-    let r = run(modes);
+/// `modes`: the label of the mode set in the messages.
+fn check(modes: &str, model: flexdyn::model::Model, peak_tolerance: f64) {
+    let r = run(model);
     assert!(
         (r.chord_05 - -1.661126).abs() < 2e-4,
         "{modes} modes: chord angle at 0.5 s {}",
@@ -112,22 +112,40 @@ fn check(modes: usize, peak_tolerance: f64) {
 }
 
 // The square section has pairs of equal bending modes (in plane and out of
-// plane), so `count = 4` holds only two in-plane modes, `6` three and `8`
-// four. Measured peaks: 0.2766 mm (4), 0.2712 (6), 0.2732 (8), 0.2724 (12)
-// against 0.2725: the 4-mode model is 1.5 % high from modal truncation, so
-// its peak is held to 2 %, the others to the 1 % of the issue.
+// plane), so `count = 4` of the 3-D modes holds only two in-plane modes, `6`
+// three and `8` four. Measured peaks: 0.2766 mm (4), 0.2712 (6), 0.2732
+// (8), 0.2724 (12) against 0.2725: the 4-mode 3-D set is 1.5 % high from
+// modal truncation, so its peak is held to 2 %. The issue's 1 % for 4–8
+// modes is met by spending the count on the swing plane (`plane="xy"`:
+// four in-plane bending modes), and by the 3-D sets of 6 and 8. The
+// in-plane set of 4 measures 0.2732 mm, the 3-D set of 8 to 1e-12: the
+// out-of-plane modes it drops are not excited.
+
+fn three_d(modes: usize) -> flexdyn::model::Model {
+    common::flexible_pendulum(modes, 1.0)
+}
 
 #[test]
 fn four_modes_match_ancf_reference() {
-    check(4, 0.02);
+    check("4 (3-D)", three_d(4), 0.02);
+}
+
+#[test]
+fn four_in_plane_modes_match_ancf_reference() {
+    check("4 (plane xy)", common::flexible_pendulum_in_plane(4), 0.01);
 }
 
 #[test]
 fn six_modes_match_ancf_reference() {
-    check(6, 0.01);
+    check("6 (3-D)", three_d(6), 0.01);
 }
 
 #[test]
 fn eight_modes_match_ancf_reference() {
-    check(8, 0.01);
+    check("8 (3-D)", three_d(8), 0.01);
+}
+
+#[test]
+fn eight_in_plane_modes_match_ancf_reference() {
+    check("8 (plane xy)", common::flexible_pendulum_in_plane(8), 0.01);
 }

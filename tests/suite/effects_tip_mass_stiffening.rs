@@ -60,6 +60,7 @@ fn model(joint_term: bool) -> Model {
         count: 8,
         reference: ModalReference::Clamped,
         damping_ratio: None,
+        plane: None,
     };
     let mut flex = reduce_beam(&beam(24), &modes).expect("beam reduces");
     if !joint_term {

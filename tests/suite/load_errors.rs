@@ -66,6 +66,10 @@ bad_input! {
         => ["<flexible link=\"arm\"> <modes>", "unknown attribute 'damping_ration'"];
     unknown_modal_reference: "unknown_reference.urdf"
         => ["<modes>", "unknown reference 'pinned'"];
+    unknown_modal_plane: "unknown_modal_plane.urdf"
+        => ["<modes>", "unknown plane 'xq' (expected xy, xz or yz)"];
+    modal_plane_without_the_beam_axis: "modal_plane_without_beam_axis.urdf"
+        => ["<flexible link=\"arm\">", "modes plane yz does not contain the beam axis x"];
     joint_off_the_beam_centre_line: "joint_off_beam.urdf"
         => ["<joint name=\"elbow\">", "<flexible link=\"arm\">", "off the beam"];
     joint_beyond_the_beam_end: "joint_beyond_beam.urdf"
@@ -76,6 +80,8 @@ bad_input! {
     duplicate_joint_name: "duplicate_joint.urdf" => ["line 22", "duplicate joint name 'j1'"];
     floating_joint: "floating_joint.urdf"
         => ["joint 'shoulder': type 'floating' is not supported yet"];
+    planar_joint: "planar_joint.urdf"
+        => ["joint 'shoulder': type 'planar' is not supported yet"];
     massless_rigid_link: "massless_rigid_link.urdf" => ["<link name=\"b\">", "no mass"];
     zero_joint_axis: "zero_axis.urdf" => ["<joint name=\"j1\">", "zero length"];
     loop_joint_naming_a_missing_link: "loop_joint_missing_link.urdf"

@@ -47,6 +47,7 @@ fn modes(count: usize, reference: ModalReference) -> ModesSpec {
         count,
         reference,
         damping_ratio: None,
+        plane: None,
     }
 }
 
