@@ -1,11 +1,13 @@
 //! Consistent initial conditions (physics.md §6): g(q₀, t₀) = 0 and
 //! G q̇₀ = −∂g/∂t.
 //!
-//! 1. Forward kinematics of the tree from the requested joint values (others
-//!    0; prescribed joints at their drive value), undeformed bodies.
+//! 1. Forward kinematics of the tree (prescribed joints at their drive
+//!    value), undeformed bodies.
 //! 2. Newton (mass-weighted Gauss–Newton) on every constraint equation plus
 //!    one equation per requested joint value, which holds those joints while
-//!    the loops close.
+//!    the loops close. With loop joints, by continuation from the URDF
+//!    configuration (requested joints at 0) to the requested values, so the
+//!    assembly stays on the branch the mechanism is drawn in.
 //! 3. Velocities: tree kinematics from the requested joint rates, then the
 //!    velocity projection with the requested rates held.
 
@@ -16,7 +18,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use crate::dynamics::joint_coordinates::joint_coordinate;
 use crate::dynamics::kinematics::frame_kinematics;
 use crate::dynamics::{update_kinematics_and_mass, State, Workspace};
-use crate::integrate::projection::{project_positions, project_velocities};
+use crate::integrate::projection::{project_positions, project_velocities, ProjectionReport};
 use crate::model::{Drive, DriveKind, JointKind, Linear, Model, Profile};
 
 /// Joint values requested by the scene, by joint index.
@@ -29,6 +31,11 @@ pub struct InitialConditions {
 /// Iterations the assembly may take (far from the manifold, more than a step's projection).
 const ASSEMBLY_ITERATIONS: usize = 100;
 const ASSEMBLY_TOLERANCE: f64 = 1e-12;
+/// Largest change of a requested joint value (rad or m) per continuation
+/// increment of the assembly.
+const ASSEMBLY_INCREMENT: f64 = 0.1;
+/// Smallest continuation increment (fraction of the way) before giving up.
+const MIN_ASSEMBLY_FRACTION: f64 = 1e-4;
 
 /// A consistent initial state, or a message saying why it cannot be assembled.
 pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Result<State, String> {
@@ -51,11 +58,8 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
         )
     };
 
-    let ws0 = Workspace::new(model);
-    let mut state = State::zero(&ws0.layout);
-    tree_kinematics(model, &ws0, &mut state, &value, &rate)?;
-
-    // Positions: hold the requested joints with temporary constant drives.
+    // Positions: the requested joints held by temporary drives while Newton
+    // closes the loops.
     let held = |joints: &mut dyn Iterator<Item = usize>, anchor: &dyn Fn(usize) -> f64| {
         let mut m = model.clone();
         for ji in joints {
@@ -72,25 +76,34 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
         }
         m
     };
-    let pos_model = held(&mut initial.positions.keys().copied(), &value);
-    let mut ws = Workspace::new(&pos_model);
-    let report = project_positions(
-        &pos_model,
-        &mut state,
-        &mut ws,
-        ASSEMBLY_TOLERANCE,
-        ASSEMBLY_ITERATIONS,
-    )?;
-    if !report.converged {
-        return Err(format!(
-            "the initial state cannot be assembled: constraint residual {:.3e} after {} Newton iterations; \
-             the requested joint values may be incompatible with the loop closures",
-            report.residual, report.iterations
-        ));
+    let ws0 = Workspace::new(model);
+    let mut state = State::zero(&ws0.layout);
+    let mut holds = held(&mut initial.positions.keys().copied(), &value);
+    let continued = if model.joints.iter().any(|j| j.is_loop) {
+        assemble_by_continuation(model, &ws0, &mut holds, initial, &value, &rate, &mut state)
+    } else {
+        Err(String::new())
+    };
+    if let Err(why) = continued {
+        // Without loops, or with every joint of a loop requested (values
+        // consistent only at the end of the path): one Newton solve from
+        // the tree configuration at the requested values.
+        tree_kinematics(model, &ws0, &mut state, &value, &rate)?;
+        let report = close(&mut holds, &mut state, model.drives.len(), &|ji| {
+            initial.positions.get(&ji).copied()
+        })?;
+        if !report.converged {
+            return Err(if why.is_empty() {
+                not_assembled("at the requested joint values", &report)
+            } else {
+                why
+            });
+        }
     }
 
     // Velocities: hold the requested rates (and zero rates of the joints
     // whose position was requested), anchored at the assembled positions.
+    let mut ws = Workspace::new(model);
     update_kinematics_and_mass(model, &state, &mut ws)?;
     let assembled: Vec<f64> = (0..model.joints.len())
         .map(|ji| joint_value(model, &ws, ji).unwrap_or(0.0))
@@ -104,6 +117,102 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
     let mut ws = Workspace::new(&vel_model);
     project_velocities(&vel_model, &mut state, &mut ws)?;
     Ok(state)
+}
+
+/// Close the loops with the requested joints held at `target` (the
+/// temporary drives of `holds` after its own `own_drives`).
+fn close(
+    holds: &mut Model,
+    state: &mut State,
+    own_drives: usize,
+    target: &dyn Fn(usize) -> Option<f64>,
+) -> Result<ProjectionReport, String> {
+    for d in holds.drives.iter_mut().skip(own_drives) {
+        if let (DriveKind::Position(Profile::Linear(l)), Some(t)) = (&mut d.kind, target(d.joint)) {
+            l.position = t;
+        }
+    }
+    // The workspace takes the drive profiles at construction.
+    let mut ws = Workspace::new(holds);
+    project_positions(
+        holds,
+        state,
+        &mut ws,
+        ASSEMBLY_TOLERANCE,
+        ASSEMBLY_ITERATIONS,
+    )
+}
+
+/// Positions by continuation: from the URDF configuration (requested joints
+/// at 0, where a closed mechanism is drawn closed) to the requested values
+/// in increments of at most ASSEMBLY_INCREMENT per joint, each closed by
+/// Newton with the requested joints held; an increment that does not
+/// converge is halved. One Newton solve from the far tree configuration can
+/// land on another assembly branch (a four-bar's crossed one) or diverge;
+/// this keeps the branch the mechanism is drawn in.
+fn assemble_by_continuation(
+    model: &Model,
+    ws0: &Workspace,
+    holds: &mut Model,
+    initial: &InitialConditions,
+    value: &dyn Fn(usize) -> f64,
+    rate: &dyn Fn(usize) -> f64,
+    state: &mut State,
+) -> Result<(), String> {
+    let scaled = |ji: usize, s: f64| {
+        if initial.positions.contains_key(&ji) {
+            s * value(ji)
+        } else {
+            value(ji)
+        }
+    };
+    let own = model.drives.len();
+    let at = |s: f64| move |ji: usize| initial.positions.get(&ji).map(|_| scaled(ji, s));
+    tree_kinematics(model, ws0, state, &|ji| scaled(ji, 0.0), rate)?;
+    let report = close(holds, state, own, &at(0.0))?;
+    if !report.converged {
+        return Err(not_assembled(
+            "the loops do not close in the URDF configuration",
+            &report,
+        ));
+    }
+    let largest = initial
+        .positions
+        .keys()
+        .map(|&ji| value(ji).abs())
+        .fold(0.0, f64::max);
+    let mut increment = (ASSEMBLY_INCREMENT / largest).min(1.0);
+    let mut reached = 0.0;
+    while reached < 1.0 {
+        let s = (reached + increment).min(1.0);
+        let before = state.clone();
+        let report = close(holds, state, own, &at(s))?;
+        if report.converged {
+            reached = s;
+            continue;
+        }
+        *state = before;
+        increment *= 0.5;
+        if increment < MIN_ASSEMBLY_FRACTION {
+            let where_ = format!(
+                "beyond {:.2} % of the way from the URDF configuration to the requested joint values",
+                100.0 * reached
+            );
+            return Err(not_assembled(&where_, &report));
+        }
+    }
+    Ok(())
+}
+
+/// Why the positions could not be assembled: `where_` names the point of
+/// the continuation at which Newton failed.
+fn not_assembled(where_: &str, report: &ProjectionReport) -> String {
+    format!(
+        "the initial state cannot be assembled: {where_}, the constraint residual stays {:.3e} after {} \
+         Newton iterations; the requested joint values may be unreachable (beyond a dead point) or \
+         incompatible with the loop closures",
+        report.residual, report.iterations
+    )
 }
 
 /// The coordinate of joint `ji` at the kinematics in `ws`.

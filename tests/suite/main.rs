@@ -19,6 +19,7 @@ mod dynamics_drift;
 mod dynamics_energy;
 mod dynamics_flexible_pendulum;
 mod dynamics_hard_cases;
+mod dynamics_initial_conditions;
 mod dynamics_limits;
 mod effects_accelerated_base_stiffening;
 mod effects_joint_friction;
