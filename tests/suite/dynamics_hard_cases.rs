@@ -8,6 +8,7 @@ use crate::common::andrews::{
     JOINTS as ANDREWS_JOINTS, REFERENCE as ANDREWS_REF, Y0 as ANDREWS_Y0,
 };
 use common::scenes::simulation;
+use nalgebra::Vector3;
 
 /// The seven angles at t = 0.03 s: joint coordinates plus the URDF (initial)
 /// values; the two continuous joints are unwrapped every 10 steps (the
@@ -124,7 +125,8 @@ fn parallelogram_turns_through_its_change_points() {
     assert!(sim.stats.residual_position_max < 1e-10);
 }
 
-/// Max energy drift of the Bricard mechanism over `t_end` at step h.
+/// Max energy drift, initial energy and max loop residual of the Bricard
+/// mechanism over `t_end` with rk4 at step h.
 fn bricard(h: f64, t_end: f64) -> (f64, f64, f64) {
     let set = format!("solver.step={h}");
     let mut sim = simulation("bricard", &[&set]);
@@ -142,18 +144,24 @@ fn bricard(h: f64, t_end: f64) -> (f64, f64, f64) {
     )
 }
 
-/// Bricard's mechanism (IFToMM benchmark A04, config/scenes/bricard.yaml).
-/// The published P3 trajectory could not be pinned from memory, so the
-/// reference is the benchmark's own criterion, conservation of the total
-/// energy (29.43 J), plus loop closure. Released from rest in the cube
-/// configuration, the linkage moves on its symmetric branch and passes
-/// close to the flat (triangle) configuration at j1 = ±π/2, j0 = ±π/6 at
-/// t ≈ 0.89 s and 1.92 s, where the constraint Jacobian nearly loses a
-/// second rank (relative pivot 1e-7) and the constraint forces spike: RK4
-/// must resolve that passage. Measured max drift over 2.5 s: 6.9 J at
-/// h = 1e-3 s, 0.59 J at 5e-4 s, 0.049 J at 2.5e-4 s (ratios 11.6, 12.1:
-/// the error is integration error of order ≈ 3.6, not a loss of the
-/// redundant constraint); over the full 10 s at 1e-4 s, see the second test.
+/// Bricard's mechanism (IFToMM benchmark A04, config/scenes/bricard.yaml):
+/// the benchmark's own criterion, conservation of the total energy
+/// (29.43 J), plus loop closure; the trajectory itself is checked against
+/// the independent reference by the two tests below. Released from rest in
+/// the cube configuration, the linkage moves on its symmetric branch
+/// (j2 = −j0, j4 = j0, j5 = j3 = −j1) and passes through the flat (triangle)
+/// configuration, j1 = −π/2 and j0 = −π/6 or 7π/6, at t ≈ 0.894 s and
+/// 1.855 s, with the largest speeds and constraint forces of the motion.
+/// The mechanism's closure Jacobian keeps its rank there (rank 4 of 5 in
+/// the relative coordinates of tests/data/bricard_reference.py, smallest
+/// nonzero singular value 1.126 at the flat configuration, 1.18 at the
+/// start); but with one fixed equation dropped as the redundant one, the 4
+/// left can be exactly dependent there (in the script's closure, dropping
+/// the x or z position row or the first axis row does that), which is how a
+/// pivoted elimination sees a second, near rank loss. Measured max drift
+/// over 2.5 s: 6.9 J at h = 1e-3 s, 0.59 J at 5e-4 s, 0.049 J at 2.5e-4 s
+/// (ratios 11.6, 12.1: the error is integration error of order ≈ 3.6, not a
+/// loss of the redundant constraint).
 #[test]
 fn bricard_energy_converges_at_the_integrator_order() {
     let (e1, _, r1) = bricard(5e-4, 2.5);
@@ -164,4 +172,194 @@ fn bricard_energy_converges_at_the_integrator_order() {
         "drift {e1:.3e} J at 5e-4 s, {e2:.3e} J at 2.5e-4 s (ratio {ratio:.1})"
     );
     assert!(r1.max(r2) < 1e-10, "loop residual {:.3e}", r1.max(r2));
+}
+
+/// One reference sample: time (s), [j0, j1, j2, j5, j4, j3] (rad, unwrapped
+/// from 0), V3 = rod3's tip (the loop-joint point) and V2 = rod3's origin
+/// (the j2 point), world frame, m.
+struct BricardSample {
+    t: f64,
+    q: [f64; 6],
+    v3: [f64; 3],
+    v2: [f64; 3],
+}
+
+/// Printed by tests/data/bricard_reference.py (relative joint coordinates of
+/// the tree cut at j3, the cut joint's 5 closure equations with their
+/// redundancy removed by an SVD null space, scipy DOP853 at rtol = atol =
+/// 1e-13 with coordinate projection; differs from its rtol = 1e-12 run by
+/// ≤ 5e-13 rad up to 5 s and 2e-11 rad at 10 s), run as
+/// `/tmp/bricard-venv/bin/python tests/data/bricard_reference.py` with a
+/// venv holding numpy 2.4 and scipy 1.17 (see the script's header).
+const BRICARD_REF: [BricardSample; 6] = [
+    BricardSample {
+        t: 0.5,
+        q: [
+            -0.231713728478,
+            -0.302705882775,
+            0.231713728478,
+            0.302705882775,
+            -0.231713728478,
+            0.302705882775,
+        ],
+        v3: [0.973274273859, 0.735328786628, 1.229645787778],
+        v2: [1.263411374167, 0.954533349675, 0.298104150187],
+    },
+    BricardSample {
+        t: 1.0,
+        q: [
+            -0.457253358960,
+            -2.230027836568,
+            0.457253358960,
+            2.230027836568,
+            -0.457253358960,
+            2.230027836568,
+        ],
+        v3: [0.897268482158, -0.342095597994, 1.441485300916],
+        v2: [1.606526173135, -0.612509569678, 0.790463172484],
+    },
+    BricardSample {
+        t: 2.0,
+        q: [
+            3.596496285188,
+            -0.900642129276,
+            -3.596496285188,
+            0.900642129276,
+            3.596496285188,
+            0.900642129276,
+        ],
+        v3: [-0.898303374288, 0.348207559408, 1.439375747786],
+        v2: [-1.602326996630, 0.621106843010, 0.783725902064],
+    },
+    BricardSample {
+        t: 2.5,
+        q: [
+            3.201700207858,
+            -0.063954149574,
+            -3.201700207858,
+            0.063954149574,
+            3.201700207858,
+            0.063954149574,
+        ],
+        v3: [-0.998194084777, 0.938007071550, 1.060071366861],
+        v2: [-1.061989229378, 0.997955630331, 0.063910561657],
+    },
+    BricardSample {
+        t: 5.0,
+        q: [
+            -0.230215176326,
+            -0.300136573717,
+            0.230215176326,
+            0.300136573717,
+            -0.230215176326,
+            0.300136573717,
+        ],
+        v3: [0.973617317099, 0.737309937254, 1.228187028213],
+        v2: [1.261467936779, 0.955296119923, 0.295650677761],
+    },
+    BricardSample {
+        t: 10.0,
+        q: [
+            -0.462010631883,
+            -2.207203513481,
+            0.462010631883,
+            2.207203513481,
+            -0.462010631883,
+            2.207203513481,
+        ],
+        v3: [0.895158070700, -0.329396903110, 1.445748840111],
+        v2: [1.615076585278, -0.594309812858, 0.804236188157],
+    },
+];
+
+const BRICARD_JOINTS: [&str; 6] = ["j0", "j1", "j2", "j5", "j4", "j3"];
+
+/// Largest |angle error| (rad) and |point error| (m) against BRICARD_REF at
+/// every reference time up to `t_end`, as (t, angle, point) per time; `every` = steps
+/// between observations (continuous joints are unwrapped at each, so the
+/// fastest joint, 14.3 rad/s, must turn < π between them).
+fn bricard_errors(overrides: &[&str], t_end: f64, every: u64) -> Vec<(f64, f64, f64)> {
+    let mut sim = simulation("bricard", overrides);
+    let h = sim.config.step;
+    let mut out = Vec::new();
+    let mut k = 0u64;
+    for BricardSample { t, q, v3, v2 } in BRICARD_REF.iter().filter(|r| r.t <= t_end + 1e-9) {
+        let n = (t / h).round() as u64;
+        let mut snap = sim.observe().expect("observable");
+        while k < n {
+            sim.step().unwrap_or_else(|d| panic!("{}", d.message));
+            k += 1;
+            if k.is_multiple_of(every) || k == n {
+                snap = sim.observe().expect("observable");
+            }
+        }
+        assert!((snap.time - t).abs() < 1e-9, "time {} vs {t}", snap.time);
+        let mut e_q: f64 = 0.0;
+        for (name, reference) in BRICARD_JOINTS.iter().zip(q) {
+            let j = snap.joints.iter().find(|j| j.name == *name).expect("joint");
+            e_q = e_q.max((j.position - reference).abs());
+        }
+        let rod3 = snap.links.iter().find(|l| l.name == "rod3").expect("rod3");
+        let p3 = rod3.position + rod3.orientation * Vector3::z();
+        let e_p = (p3 - Vector3::from(*v3))
+            .amax()
+            .max((rod3.position - Vector3::from(*v2)).amax());
+        out.push((*t, e_q, e_p));
+    }
+    out
+}
+
+/// flexdyn's rk4 at h = 2.5e-5 s (the solver of config/scenes/bricard.yaml
+/// at a fine step) through both flat (triangle) passages, t = 0.894 s and
+/// 1.855 s, and the rest point at 2.75 s, against the independent
+/// reference. Measured largest errors (angles, rad / points, m):
+///   h = 5e-5     2.2e-6 / 1.7e-6   (at 2 s)
+///   h = 2.5e-5   2.0e-7 / 1.6e-7
+///   h = 1.25e-5  1.1e-8 / 8.3e-9
+/// (ratios 11 and 19: RK4's fourth order reached from above, so the
+/// difference is integration error of flexdyn, not a modelling difference;
+/// the reference's own error is 1e-12). Held to 5e-7, 2.5 times the error
+/// at this step and 4 times below the error at twice the step. ~4 s.
+#[test]
+fn bricard_matches_the_independent_reference() {
+    for (t, e_q, e_p) in bricard_errors(&["solver.step=2.5e-5"], 2.5, 10) {
+        assert!(
+            e_q < 5e-7 && e_p < 5e-7,
+            "t = {t} s: angle error {e_q:.3e} rad, point error {e_p:.3e} m"
+        );
+    }
+}
+
+/// The full 10 s of the benchmark, with dopri5 at tolerance 1e-12 (steps of
+/// the scene's 1e-3 s, adaptive inside), against the reference. Measured:
+/// ≤ 2e-10 through 2.5 s, 9.1e-10 at 5 s, 1.7e-8 rad / 1.3e-8 m at 10 s (the
+/// error grows with the phase error; at tolerance 1e-14: 1.8e-10 at 5 s,
+/// 5.0e-9 at 10 s, so flexdyn converges to the reference there too). Held to
+/// 3e-9 up to 5 s and 5e-8 at 10 s, 3 times the measured errors. Also runs
+/// the scene as shipped (rk4, h = 1e-3 s) to its end: finite throughout and
+/// closed, whatever its (integration) error. ~1 s.
+#[test]
+fn bricard_runs_its_ten_seconds_on_the_reference() {
+    let dopri = ["solver.integrator=dopri5", "solver.tolerance=1e-12"];
+    for (t, e_q, e_p) in bricard_errors(&dopri, 10.0, 1) {
+        let tol = if t <= 5.0 { 3e-9 } else { 5e-8 };
+        assert!(
+            e_q < tol && e_p < tol,
+            "t = {t} s: angle error {e_q:.3e} rad, point error {e_p:.3e} m"
+        );
+    }
+    let mut sim = simulation("bricard", &[]);
+    // duration: 10.0 in config/scenes/bricard.yaml
+    let n = (10.0 / sim.config.step).round() as u64;
+    for _ in 0..n {
+        sim.step().unwrap_or_else(|d| panic!("{}", d.message));
+    }
+    let snap = sim.observe().expect("observable");
+    assert!((snap.time - 10.0).abs() < 1e-9);
+    assert!(snap
+        .joints
+        .iter()
+        .all(|j| j.position.is_finite() && j.velocity.is_finite()));
+    assert!(snap.energy.total().is_finite());
+    assert!(sim.stats.residual_position_max < 1e-10);
 }
