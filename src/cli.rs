@@ -221,3 +221,11 @@ impl Cli {
         }
     }
 }
+
+/// Write a command's report to stdout. A closed pipe (`flexdyn check … |
+/// head`) ends the output quietly, as for other command-line tools.
+fn print_report(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}

@@ -133,3 +133,21 @@ fn generalized_alpha_step_allocates_nothing() {
         Stabilization::None,
     );
 }
+
+/// The other integrators of the one interface: explicit Euler, the
+/// multistep ABM4 (past its RK4 start) and dopri5 with dense output.
+#[test]
+fn every_explicit_integrator_step_allocates_nothing() {
+    let dopri5 = Method::Dopri5 {
+        tolerance: 1e-8,
+        max_step: f64::INFINITY,
+    };
+    for method in [Method::ExplicitEuler, Method::Abm4, dopri5] {
+        assert_method_allocates_nothing(method, common::double_pendulum(), PROJECTION);
+        assert_method_allocates_nothing(
+            method,
+            common::flexible_pendulum(4, 1.0),
+            Stabilization::None,
+        );
+    }
+}

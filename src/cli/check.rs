@@ -11,8 +11,7 @@ use crate::sim::Simulation;
 
 pub(super) fn run(args: &CheckArgs) -> Result<()> {
     let loaded = load::load_file(&args.input.file, &args.input.set)?;
-    print!("{}", summary(&loaded));
-    print!("{}", step_limits(&loaded));
+    super::print_report(&(summary(&loaded) + &step_limits(&loaded)));
     Ok(())
 }
 
@@ -26,7 +25,7 @@ fn step_limits(loaded: &Loaded) -> String {
     };
     let sim = match Simulation::new(loaded.model.clone(), config, &loaded.initial_conditions()) {
         Ok(sim) => sim,
-        Err(e) => return format!("initial state: cannot be assembled: {e}\n"),
+        Err(e) => return format!("initial state: {e}\n"),
     };
     let Some(w) = sim.highest_frequency() else {
         return String::new();

@@ -58,21 +58,23 @@ pub(super) fn run(args: &ModesArgs) -> Result<()> {
     if args.json {
         let json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Usage(format!("cannot write the modes as JSON: {e}")))?;
-        println!("{json}");
+        super::print_report(&format!("{json}\n"));
         return Ok(());
     }
+    let mut text = String::new();
     if report.links.is_empty() {
-        println!("no flexible links");
+        text.push_str("no flexible links\n");
     }
     for link in &report.links {
         let plane = link.plane.map_or(String::new(), |p| format!(", plane {p}"));
-        println!(
-            "{} ({}{plane}, {:.6} kg):",
+        text += &format!(
+            "{} ({}{plane}, {:.6} kg):\n",
             link.link, link.reference, link.mass
         );
         for (i, f) in link.frequencies_hz.iter().enumerate() {
-            println!("  mode {:>2}: {:>12.4} Hz", i + 1, f);
+            text += &format!("  mode {:>2}: {:>12.4} Hz\n", i + 1, f);
         }
     }
+    super::print_report(&text);
     Ok(())
 }
