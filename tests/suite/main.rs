@@ -18,6 +18,7 @@ mod dynamics_double_pendulum;
 mod dynamics_drift;
 mod dynamics_energy;
 mod dynamics_flexible_pendulum;
+mod dynamics_force_elements;
 mod dynamics_hard_cases;
 mod dynamics_initial_conditions;
 mod dynamics_limits;
