@@ -20,6 +20,11 @@ Scenes (identical physics in each program):
   flexible-pendulum example and with its defaults. Agreement: tip position
   at t = 0.1 s.
 
+For the chains the script also prints a work-precision comparison: the
+error of the joint angles at 1 s against CPU time per simulated second, for
+MuJoCo's RK4 and flexdyn's rk4 over steps 2e-3…1e-4 s and flexdyn's dopri5
+over tolerances, and the cheapest of each program at errors 1e-3, 1e-6, 1e-9.
+
 Cost = CPU time (time.process_time for the peers in this process; the
 flexdyn summary's wall_time of a --no-ros --no-record run, whose loop is
 single-threaded) divided by the steps; best of --repeats runs.
@@ -27,6 +32,7 @@ single-threaded) divided by the steps; best of --repeats runs.
 
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -112,6 +118,76 @@ def mujoco_chain(n, repeats):
     return best(once, repeats)
 
 
+def mujoco_chain_at(n, h, repeats):
+    """(CPU s per simulated s, joint angles at DURATION) of MuJoCo's RK4 at step h."""
+    import mujoco
+    xml = chain_mjcf(n).replace(f'timestep="{STEP}"', f'timestep="{h}"')
+    model = mujoco.MjModel.from_xml_string(xml)
+
+    def once():
+        data = mujoco.MjData(model)
+        steps = round(DURATION / h)
+        t0 = time.process_time()
+        for _ in range(steps):
+            mujoco.mj_step(model, data)
+        return (time.process_time() - t0) / DURATION, [float(q) for q in data.qpos]
+    return best(once, repeats)
+
+
+def work_precision(n, scene, repeats):
+    """Error at DURATION (max over the joints, rad) against CPU time per
+    simulated second, for MuJoCo RK4 and flexdyn rk4 over a range of steps
+    and flexdyn dopri5 over a range of tolerances. Reference: flexdyn dopri5
+    at tol 1e-13, checked against tol 1e-12 and MuJoCo RK4 at 1e-5 s."""
+    joints = [f"j{i + 1}" for i in range(n)]
+
+    def flexdyn_angles(overrides):
+        try:
+            cost, s = best(lambda: flexdyn_run(scene, overrides), repeats)
+        except subprocess.CalledProcessError:  # diverged (exit 3)
+            return float("nan"), [float("nan")] * n
+        return cost * s["steps"] / DURATION, [s["joints"][j]["position"] for j in joints]
+
+    # dopri5 takes its own steps; solver.step is its output period (dense
+    # output, then projection), here 10 ms.
+    dopri = lambda tol: ["solver.integrator=dopri5", f"solver.tolerance={tol}",
+                         "solver.step=0.01", "solver.stabilization=projection"]
+    _, ref = flexdyn_angles(dopri(1e-13))
+    _, ref12 = flexdyn_angles(dopri(1e-12))
+    _, mj_fine = mujoco_chain_at(n, 1e-5, 1)
+    def err(q):
+        e = [abs(a - b) for a, b in zip(q, ref)]
+        return max(e) if all(map(math.isfinite, e)) else float("inf")
+
+    print(f"\nwork-precision, rigid chain N={n}, joint angles at {DURATION:g} s; reference flexdyn "
+          f"dopri5 tol 1e-13 (tol 1e-12 differs by {err(ref12):.1e}, MuJoCo RK4 at 1e-5 s by "
+          f"{err(mj_fine):.1e})")
+    rows = []
+    for h in (2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4):
+        c, q = mujoco_chain_at(n, h, repeats)
+        rows.append(("MuJoCo RK4", f"h = {h:g}", err(q), c))
+        c, q = flexdyn_angles([f"solver.step={h}", "solver.stabilization=projection"])
+        rows.append(("flexdyn rk4 + projection", f"h = {h:g}", err(q), c))
+    for tol in (1e-6, 1e-8, 1e-10):
+        c, q = flexdyn_angles(dopri(tol))
+        rows.append(("flexdyn dopri5 + projection", f"tol {tol:g}", err(q), c))
+    print(f"{'program':30} {'setting':12} {'error, rad':>11} {'CPU s per s':>12}")
+    for prog, setting, e, c in rows:
+        print(f"{prog:30} {setting:12} {e:11.2e} {c:12.4f}")
+    for target in (1e-3, 1e-6, 1e-9):
+        best_of = {}
+        for prog, setting, e, c in rows:
+            family = prog.split()[0]
+            if e <= target and (family not in best_of or c < best_of[family][1]):
+                best_of[family] = (f"{prog}, {setting}", c)
+        if "MuJoCo" in best_of and "flexdyn" in best_of:
+            (mj, mc), (fx, fc) = best_of["MuJoCo"], best_of["flexdyn"]
+            print(f"error ≤ {target:g}: MuJoCo {mc:.4f} s/s ({mj}) against flexdyn {fc:.4f} s/s "
+                  f"({fx}): ratio {mc / fc:.2f}")
+        else:
+            print(f"error ≤ {target:g}: reached by {sorted(best_of) or 'neither'} only")
+
+
 def exudyn_pendulum(h, loose, repeats):
     """Exudyn's ANCF-16 pendulum with its generalized-α at step h, to
     PENDULUM_TIME; `loose`: the Newton settings of Exudyn's own
@@ -192,6 +268,7 @@ def main():
                 rows.append((f"rigid chain N={n}", f"flexdyn rk4 + {stab}", cost, mj_cost / cost,
                              f"joint 1 at 1 s: {q:.9f} (MuJoCo {mj_q:.9f}, diff {abs(q - mj_q):.1e})"))
             rows.append((f"rigid chain N={n}", "MuJoCo RK4", mj_cost, 1.0, ""))
+            work_precision(n, scene, args.repeats)
     scene = ROOT / "config" / "scenes" / "flexible_pendulum.yaml"
     cost, s = best(lambda: flexdyn_run(scene, [f"solver.step={STEP}"], PENDULUM_TIME),
                    args.repeats)

@@ -56,7 +56,7 @@
     <parent link="world"/>
     <child link="upper_arm"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.14159" upper="3.14159" effort="20" velocity="20"/>
+    <limit lower="-6.28319" upper="6.28319" effort="20" velocity="20"/>
   </joint>
 
   <joint name="elbow" type="revolute">

@@ -5,9 +5,10 @@
 
 use nalgebra::Vector3;
 
-use crate::model::{Joint, JointKind};
+use crate::model::{Joint, JointKind, Model};
 
-use super::kinematics::FrameKinematics;
+use super::kinematics::{frame_kinematics, FrameKinematics};
+use super::Workspace;
 
 fn along(fk: &FrameKinematics, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (
@@ -18,7 +19,7 @@ fn along(fk: &FrameKinematics, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>)
 
 /// (coordinate, rate) of a joint with one coordinate, from its two frames;
 /// `None` for fixed and spherical joints. The angle is in (−π, π]; callers
-/// unwrap continuous joints.
+/// unwrap it (`unwrap_angle`).
 pub fn joint_coordinate(
     joint: &Joint,
     basis: &[Vector3<f64>; 3],
@@ -45,6 +46,21 @@ pub fn joint_coordinate(
         }
         JointKind::Fixed | JointKind::Spherical => None,
     }
+}
+
+/// `joint_coordinate` of joint `ji` at the kinematics in `ws`.
+pub fn joint_coordinate_at(model: &Model, ws: &Workspace, ji: usize) -> Option<(f64, f64)> {
+    let joint = &model.joints[ji];
+    let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
+    let fc = frame_kinematics(model, &ws.bodies, &joint.child);
+    joint_coordinate(joint, &ws.joint_basis[ji], &fp, &fc)
+}
+
+/// The angle θ + 2πk nearest to `previous`: a rotation joint's coordinate
+/// followed continuously (steps between calls turn it by less than π).
+pub fn unwrap_angle(previous: f64, angle: f64) -> f64 {
+    use std::f64::consts::PI;
+    previous + (angle - previous + PI).rem_euclid(2.0 * PI) - PI
 }
 
 /// The world direction of the joint axis on the parent side, p(a).

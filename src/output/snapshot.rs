@@ -3,8 +3,7 @@
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 use crate::dynamics::energy::{energy, Energy};
-use crate::dynamics::joint_coordinates::joint_coordinate;
-use crate::dynamics::kinematics::frame_kinematics;
+use crate::dynamics::joint_coordinates::joint_coordinate_at;
 use crate::dynamics::{State, Workspace};
 use crate::model::{DriveKind, Model};
 
@@ -68,10 +67,7 @@ pub struct Snapshot {
 pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
     let mut joints = Vec::new();
     for (ji, joint) in model.joints.iter().enumerate() {
-        let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
-        let fc = frame_kinematics(model, &ws.bodies, &joint.child);
-        let Some((position, velocity)) = joint_coordinate(joint, &ws.joint_basis[ji], &fp, &fc)
-        else {
+        let Some((position, velocity)) = joint_coordinate_at(model, ws, ji) else {
             continue;
         };
         let effort = match ws.joint_drive[ji] {

@@ -91,7 +91,19 @@ pub fn startup_warnings(model: &Model, flexible: &[(&str, &FlexibleBody)]) -> Ve
 
 /// Warnings that the run itself reveals (for the summary).
 pub fn run_warnings(model: &Model, stats: &RunStats) -> Vec<String> {
-    let mut out = Vec::new();
+    let mut out: Vec<String> = stats
+        .limit_excursions
+        .iter()
+        .map(|e| {
+            let joint = &model.joints[e.joint];
+            let limit = joint.limit.expect("an excursion is beyond a limit");
+            format!(
+                "joint '{}' left its URDF limits [{}, {}] at t = {:.6} s (position {:.6}): \
+                 flexdyn reports joint limits but does not enforce them",
+                joint.name, limit.lower, limit.upper, e.time, e.value
+            )
+        })
+        .collect();
     if model.effects.contains(Effect::DeformationInertia) {
         return out;
     }

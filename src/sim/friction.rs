@@ -15,8 +15,7 @@
 //! which its rate reversed, with an overshoot of O(h) in velocity.
 
 use crate::dynamics::friction::FrictionMode;
-use crate::dynamics::joint_coordinates::joint_coordinate;
-use crate::dynamics::kinematics::frame_kinematics;
+use crate::dynamics::joint_coordinates::joint_coordinate_at;
 use crate::dynamics::{forward, update_kinematics_and_mass, Stabilization, State, Workspace};
 use crate::integrate::projection::project_velocities;
 use crate::model::Model;
@@ -40,12 +39,8 @@ pub fn update_modes(model: &Model, state: &mut State, ws: &mut Workspace) -> Res
         let Some(FrictionMode::Slip { direction }) = ws.blocks[i].friction else {
             continue;
         };
-        let joint = &model.joints[ws.blocks[i].joint];
-        let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
-        let fc = frame_kinematics(model, &ws.bodies, &joint.child);
-        let (coordinate, rate) =
-            joint_coordinate(joint, &ws.joint_basis[ws.blocks[i].joint], &fp, &fc)
-                .expect("friction rows exist only on joints with one coordinate");
+        let (coordinate, rate) = joint_coordinate_at(model, ws, ws.blocks[i].joint)
+            .expect("friction rows exist only on joints with one coordinate");
         let reversed = if direction == 0.0 {
             rate.abs() <= AT_REST
         } else {

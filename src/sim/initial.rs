@@ -15,8 +15,7 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::dynamics::joint_coordinates::joint_coordinate;
-use crate::dynamics::kinematics::frame_kinematics;
+use crate::dynamics::joint_coordinates::joint_coordinate_at;
 use crate::dynamics::{update_kinematics_and_mass, State, Workspace};
 use crate::integrate::projection::{project_positions, project_velocities, ProjectionReport};
 use crate::model::{Drive, DriveKind, JointKind, Linear, Model, Profile};
@@ -106,7 +105,11 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
     let mut ws = Workspace::new(model);
     update_kinematics_and_mass(model, &state, &mut ws)?;
     let assembled: Vec<f64> = (0..model.joints.len())
-        .map(|ji| joint_value(model, &ws, ji).unwrap_or(0.0))
+        .map(|ji| {
+            joint_coordinate_at(model, &ws, ji)
+                .map(|(q, _)| q)
+                .unwrap_or(0.0)
+        })
         .collect();
     let mut joints = initial
         .positions
@@ -213,14 +216,6 @@ fn not_assembled(where_: &str, report: &ProjectionReport) -> String {
          incompatible with the loop closures",
         report.residual, report.iterations
     )
-}
-
-/// The coordinate of joint `ji` at the kinematics in `ws`.
-fn joint_value(model: &Model, ws: &Workspace, ji: usize) -> Option<f64> {
-    let joint = &model.joints[ji];
-    let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
-    let fc = frame_kinematics(model, &ws.bodies, &joint.child);
-    joint_coordinate(joint, &ws.joint_basis[ji], &fp, &fc).map(|(q, _)| q)
 }
 
 /// Place every body by the tree joints (breadth first from the ground), with

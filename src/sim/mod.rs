@@ -5,9 +5,12 @@ pub mod advisor;
 mod divergence;
 mod friction;
 mod initial;
+mod joint_tracking;
 
 pub use divergence::{stability_estimate, StabilityEstimate};
 pub use initial::{assemble_initial_state, InitialConditions};
+use joint_tracking::JointTracking;
+pub use joint_tracking::LimitExcursion;
 
 use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
@@ -18,7 +21,7 @@ use crate::dynamics::{
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions};
 use crate::integrate::{integrator_for, Integrator, Method};
-use crate::model::{JointKind, Model};
+use crate::model::Model;
 use crate::output::{snapshot, Snapshot};
 
 /// Resolved solver settings (scene `solver`).
@@ -45,6 +48,8 @@ pub struct RunStats {
     /// The first step after which the constraint equations were found
     /// rank-deficient (redundant or singular), if any.
     pub rank_deficiency: Option<RankDeficiency>,
+    /// Joints found outside their URDF limits (first time each).
+    pub limit_excursions: Vec<LimitExcursion>,
 }
 
 /// Where a rank-deficient constraint set was first met.
@@ -65,8 +70,8 @@ pub struct Simulation {
     pub ws: Workspace,
     pub stats: RunStats,
     integrator: Box<dyn Integrator>,
-    /// Last reported coordinate of each joint, for unwrapping continuous joints.
-    unwrapped: Vec<f64>,
+    /// Joint coordinates followed over the run (unwrapped angles).
+    joints: JointTracking,
     /// The state the run started from (for reset).
     initial_state: State,
     /// ω_max of the jointed system at the initial state, rad/s
@@ -101,7 +106,7 @@ impl Simulation {
         update_kinematics_and_mass(&model, &state, &mut ws)?;
         let e0 = energy(&model, &state, &ws).total();
         let nflex = model.bodies.iter().filter(|b| b.flexible.is_some()).count();
-        let unwrapped = vec![0.0; model.joints.len()];
+        let joints = JointTracking::new(&model, &ws, initial);
         let mut sim = Simulation {
             stats: RunStats {
                 steps: 0,
@@ -112,6 +117,7 @@ impl Simulation {
                 max_tip_displacement: vec![0.0; nflex],
                 projection_iterations: 0,
                 rank_deficiency: None,
+                limit_excursions: Vec::new(),
             },
             initial_state: state.clone(),
             highest_frequency,
@@ -121,12 +127,11 @@ impl Simulation {
             state,
             ws,
             integrator,
-            unwrapped,
+            joints,
         };
         sim.monitor(false);
-        let snap = sim.observe().map_err(|d| d.message)?;
+        sim.observe().map_err(|d| d.message)?;
         sim.note_rank_deficiency();
-        sim.unwrapped = snap.joints.iter().map(|j| j.position).collect();
         sim.ws.lagged_loads.clear();
         Ok(sim)
     }
@@ -170,7 +175,9 @@ impl Simulation {
         self.stats.energy_max_drift = 0.0;
         self.stats.max_tip_displacement.fill(0.0);
         self.stats.rank_deficiency = None;
+        self.stats.limit_excursions.clear();
         self.ws.rank_deficient_evaluations = 0;
+        self.joints.reset();
     }
 
     /// Set the effort of a `command`-driven joint (from `joint_commands`);
@@ -271,6 +278,12 @@ impl Simulation {
             update_constraints(&self.model, self.state.t, &mut self.ws);
         }
         self.note_rank_deficiency();
+        self.joints.update(
+            &self.model,
+            &self.ws,
+            self.state.t,
+            &mut self.stats.limit_excursions,
+        );
         let c = &self.ws.constraints;
         self.stats.residual_position_max = self.stats.residual_position_max.max(c.g.amax());
         self.stats.residual_velocity_max = self.stats.residual_velocity_max.max(c.gdot.amax());
@@ -300,8 +313,8 @@ impl Simulation {
     }
 
     /// Everything a run reports at the current state (one extra evaluation
-    /// of the equations of motion for the multipliers), with continuous
-    /// joints unwrapped.
+    /// of the equations of motion for the multipliers), with revolute and
+    /// continuous joints unwrapped.
     pub fn observe(&mut self) -> Result<Snapshot, Divergence> {
         let stab = match self.config.stabilization {
             Stabilization::Projection { .. } => Stabilization::None,
@@ -311,21 +324,7 @@ impl Simulation {
             return Err(self.divergence(m));
         }
         let mut snap = snapshot(&self.model, &self.state, &self.ws);
-        let mut k = 0;
-        for joint in &self.model.joints {
-            if !joint.kind.has_coordinate() {
-                continue;
-            }
-            if joint.kind == JointKind::Continuous && self.stats.steps > 0 {
-                let prev = self.unwrapped[k];
-                let raw = snap.joints[k].position;
-                let d = (raw - prev + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
-                    - std::f64::consts::PI;
-                snap.joints[k].position = prev + d;
-            }
-            self.unwrapped[k] = snap.joints[k].position;
-            k += 1;
-        }
+        self.joints.unwrap(&self.model, &mut snap);
         Ok(snap)
     }
 }

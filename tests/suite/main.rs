@@ -21,6 +21,7 @@ mod dynamics_flexible_pendulum;
 mod dynamics_force_elements;
 mod dynamics_hard_cases;
 mod dynamics_initial_conditions;
+mod dynamics_joint_coordinates;
 mod dynamics_limits;
 mod effects_accelerated_base_stiffening;
 mod effects_joint_friction;

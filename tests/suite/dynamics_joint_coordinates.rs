@@ -1,0 +1,89 @@
+//! Joint coordinates over a run (interface.md §3): rotation angles are
+//! followed continuously even when nothing is observed until the end, and
+//! a joint leaving its URDF limits is reported.
+
+use flexdyn::dynamics::Stabilization;
+use flexdyn::integrate::Method;
+use flexdyn::model::{Drive, DriveKind, Effect, JointKind, JointLimit, Model, Signal};
+use flexdyn::sim::{advisor, InitialConditions, Simulation, SolverConfig};
+use nalgebra::Vector3;
+
+use crate::common::{attach, revolute_z, slender_link};
+
+/// A slender link (I_O = 1/3 kg·m²) spun from rest by a constant 1 N·m
+/// about its pin, no gravity: θ = 3/2 t², exact for rk4.
+fn spinning(kind: JointKind, limit: Option<JointLimit>) -> Simulation {
+    let mut pin = revolute_z(
+        "pin",
+        attach("world", None, 0.0),
+        attach("link", Some(0), 0.0),
+        false,
+    );
+    pin.kind = kind;
+    pin.limit = limit;
+    let model = Model {
+        name: "spinning_link".into(),
+        ground_links: vec!["world".into()],
+        bodies: vec![slender_link("link", 1.0, 1.0)],
+        joints: vec![pin],
+        springs: vec![],
+        drives: vec![Drive {
+            joint: 0,
+            kind: DriveKind::Effort(Signal::Constant(1.0)),
+        }],
+        effects: [Effect::Gravity].into_iter().collect(),
+        gravity: Vector3::zeros(),
+    };
+    let config = SolverConfig {
+        method: Method::Rk4,
+        step: 1e-3,
+        stabilization: Stabilization::Projection {
+            tolerance: 1e-12,
+            max_iterations: 10,
+        },
+    };
+    Simulation::new(model, config, &InitialConditions::default()).expect("assembles")
+}
+
+#[test]
+fn rotation_angles_are_unwrapped_without_observing_the_steps() {
+    for kind in [JointKind::Revolute, JointKind::Continuous] {
+        let mut sim = spinning(kind, None);
+        for _ in 0..3000 {
+            sim.step().expect("no divergence");
+        }
+        let q = sim.observe().expect("observable").joints[0].position;
+        // 13.5 rad: two turns and more; the raw angle would be 13.5 − 4π.
+        assert!((q - 13.5).abs() < 1e-9, "{kind:?}: θ(3 s) = {q}");
+        assert!(sim.stats.limit_excursions.is_empty());
+        sim.reset();
+        assert_eq!(sim.observe().expect("observable").joints[0].position, 0.0);
+    }
+}
+
+#[test]
+fn leaving_the_urdf_limits_is_reported_once_with_its_time() {
+    let limit = JointLimit {
+        lower: -1.0,
+        upper: 1.0,
+        effort: 10.0,
+        velocity: 10.0,
+    };
+    let mut sim = spinning(JointKind::Revolute, Some(limit));
+    for _ in 0..2000 {
+        sim.step().expect("no divergence");
+    }
+    let e = &sim.stats.limit_excursions;
+    assert_eq!(e.len(), 1, "{e:?}");
+    // θ = 1 at t = √(2/3) = 0.81650 s: the first step beyond it.
+    assert!((e[0].time - 0.817).abs() < 1e-9, "{:?}", e[0]);
+    assert!(e[0].value > 1.0 && e[0].value < 1.0 + 3e-3, "{:?}", e[0]);
+    let warnings = advisor::run_warnings(&sim.model, &sim.stats);
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.contains("joint 'pin' left its URDF limits [-1, 1]")
+                && w.contains("does not enforce")),
+        "{warnings:?}"
+    );
+}
