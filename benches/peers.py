@@ -104,20 +104,6 @@ def best(f, repeats):
     return min(runs, key=lambda r: r[0])
 
 
-def mujoco_chain(n, repeats):
-    import mujoco
-    model = mujoco.MjModel.from_xml_string(chain_mjcf(n))
-
-    def once():
-        data = mujoco.MjData(model)
-        steps = round(DURATION / STEP)
-        t0 = time.process_time()
-        for _ in range(steps):
-            mujoco.mj_step(model, data)
-        return (time.process_time() - t0) / steps, float(data.qpos[0])
-    return best(once, repeats)
-
-
 def mujoco_chain_at(n, h, repeats):
     """(CPU s per simulated s, joint angles at DURATION) of MuJoCo's RK4 at step h."""
     import mujoco
@@ -132,6 +118,12 @@ def mujoco_chain_at(n, h, repeats):
             mujoco.mj_step(model, data)
         return (time.process_time() - t0) / DURATION, [float(q) for q in data.qpos]
     return best(once, repeats)
+
+
+def mujoco_chain(n, repeats):
+    """(CPU s per step, joint 1 at DURATION) of MuJoCo's RK4 at STEP."""
+    cost, q = mujoco_chain_at(n, STEP, repeats)
+    return cost * STEP, q[0]
 
 
 def work_precision(n, scene, repeats):

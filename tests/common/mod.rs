@@ -221,3 +221,46 @@ pub fn flexible_pendulum_with_tip_mass(modes: usize) -> Model {
         .insert(flexdyn::model::Effect::GeometricStiffening);
     model
 }
+
+/// Solver settings with the projection used throughout the tests (to
+/// 1e-12, at most 10 Gauss–Newton iterations).
+pub fn projected(method: flexdyn::integrate::Method, step: f64) -> flexdyn::sim::SolverConfig {
+    flexdyn::sim::SolverConfig {
+        method,
+        step,
+        stabilization: flexdyn::dynamics::Stabilization::Projection {
+            tolerance: 1e-12,
+            max_iterations: 10,
+        },
+    }
+}
+
+/// One slender link (1 kg, 1 m: `slender_link`) on the joint `pin` from the
+/// world origin, with `drives` and `effects`, gravity `gravity`.
+pub fn pinned_link(
+    pin: Joint,
+    drives: Vec<flexdyn::model::Drive>,
+    effects: EffectSet,
+    gravity: Vector3<f64>,
+) -> Model {
+    Model {
+        name: "pinned_link".into(),
+        ground_links: vec!["world".into()],
+        bodies: vec![slender_link("link", 1.0, 1.0)],
+        joints: vec![pin],
+        springs: vec![],
+        drives,
+        effects,
+        gravity,
+    }
+}
+
+/// The pin of `pinned_link`: a revolute joint about z.
+pub fn pin() -> Joint {
+    revolute_z(
+        "pin",
+        attach("world", None, 0.0),
+        attach("link", Some(0), 0.0),
+        false,
+    )
+}

@@ -3,30 +3,18 @@
 //! against its minimal-coordinate ODE, and a spring-damper pulling the tip
 //! of a flexible cantilever against Euler–Bernoulli statics.
 
-use flexdyn::dynamics::Stabilization;
 use flexdyn::integrate::Method;
 use flexdyn::model::{
     Attachment, Drive, DriveKind, Effect, JointKind, ModalPlane, ModalReference, Model, ModesSpec,
     Signal, Sine, SpringDamper,
 };
-use flexdyn::sim::{InitialConditions, Simulation, SolverConfig};
+use flexdyn::sim::{InitialConditions, Simulation};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::common::{self, attach, revolute_z, slender_link};
+use crate::common::{self, attach, projected, revolute_z};
 
 const G: f64 = 9.81;
 const DAMPING: f64 = 0.3;
-
-fn projection(method: Method, step: f64) -> SolverConfig {
-    SolverConfig {
-        method,
-        step,
-        stabilization: Stabilization::Projection {
-            tolerance: 1e-12,
-            max_iterations: 10,
-        },
-    }
-}
 
 /// Effort τ(t) = 2 + 1.5 sin(2π·1.3 t) N·m on the pin.
 fn effort(t: f64) -> f64 {
@@ -66,38 +54,26 @@ fn pendulum_reference(at: &[f64]) -> Vec<f64> {
 
 #[test]
 fn joint_damping_and_effort_drives_match_the_pendulum_ode() {
-    let mut pin = revolute_z(
-        "pin",
-        attach("world", None, 0.0),
-        attach("link", Some(0), 0.0),
-        false,
-    );
+    let mut pin = common::pin();
     pin.damping = DAMPING;
-    let model = Model {
-        name: "driven_pendulum".into(),
-        ground_links: vec!["world".into()],
-        bodies: vec![slender_link("link", 1.0, 1.0)],
-        joints: vec![pin],
-        springs: vec![],
-        drives: vec![Drive {
-            joint: 0,
-            kind: DriveKind::Effort(Signal::Sine(Sine {
-                amplitude: 1.5,
-                frequency: 1.3,
-                offset: 2.0,
-            })),
-        }],
-        effects: [Effect::Gravity, Effect::JointDamping]
-            .into_iter()
-            .collect(),
-        gravity: Vector3::new(0.0, -G, 0.0),
+    let drive = Drive {
+        joint: 0,
+        kind: DriveKind::Effort(Signal::Sine(Sine {
+            amplitude: 1.5,
+            frequency: 1.3,
+            offset: 2.0,
+        })),
     };
+    let effects = [Effect::Gravity, Effect::JointDamping]
+        .into_iter()
+        .collect();
+    let model = common::pinned_link(pin, vec![drive], effects, Vector3::new(0.0, -G, 0.0));
     let times = [0.5, 1.0, 2.0];
     let reference = pendulum_reference(&times);
     let h = 1e-4;
     let mut sim = Simulation::new(
         model,
-        projection(Method::Rk4, h),
+        projected(Method::Rk4, h),
         &InitialConditions::default(),
     )
     .expect("assembles");
@@ -188,7 +164,7 @@ fn a_spring_on_a_flexible_tip_settles_at_the_euler_bernoulli_deflection() {
     };
     let ei = 2.1e11 * 0.02f64.powi(4) / 12.0;
     let expected = k * (0.1 - rest) / (k + 3.0 * ei);
-    let config = projection(Method::GeneralizedAlpha { rho_infinity: 0.8 }, 1e-3);
+    let config = projected(Method::GeneralizedAlpha { rho_infinity: 0.8 }, 1e-3);
     let mut sim = Simulation::new(model, config, &InitialConditions::default()).expect("assembles");
     for _ in 0..1000 {
         sim.step().expect("no divergence");

@@ -2,46 +2,26 @@
 //! followed continuously even when nothing is observed until the end, and
 //! a joint leaving its URDF limits is reported.
 
-use flexdyn::dynamics::Stabilization;
 use flexdyn::integrate::Method;
-use flexdyn::model::{Drive, DriveKind, Effect, JointKind, JointLimit, Model, Signal};
-use flexdyn::sim::{advisor, InitialConditions, Simulation, SolverConfig};
+use flexdyn::model::{Drive, DriveKind, Effect, JointKind, JointLimit, Signal};
+use flexdyn::sim::{advisor, InitialConditions, Simulation};
 use nalgebra::Vector3;
 
-use crate::common::{attach, revolute_z, slender_link};
+use crate::common;
 
 /// A slender link (I_O = 1/3 kg·m²) spun from rest by a constant 1 N·m
 /// about its pin, no gravity: θ = 3/2 t², exact for rk4.
 fn spinning(kind: JointKind, limit: Option<JointLimit>) -> Simulation {
-    let mut pin = revolute_z(
-        "pin",
-        attach("world", None, 0.0),
-        attach("link", Some(0), 0.0),
-        false,
-    );
+    let mut pin = common::pin();
     pin.kind = kind;
     pin.limit = limit;
-    let model = Model {
-        name: "spinning_link".into(),
-        ground_links: vec!["world".into()],
-        bodies: vec![slender_link("link", 1.0, 1.0)],
-        joints: vec![pin],
-        springs: vec![],
-        drives: vec![Drive {
-            joint: 0,
-            kind: DriveKind::Effort(Signal::Constant(1.0)),
-        }],
-        effects: [Effect::Gravity].into_iter().collect(),
-        gravity: Vector3::zeros(),
+    let drive = Drive {
+        joint: 0,
+        kind: DriveKind::Effort(Signal::Constant(1.0)),
     };
-    let config = SolverConfig {
-        method: Method::Rk4,
-        step: 1e-3,
-        stabilization: Stabilization::Projection {
-            tolerance: 1e-12,
-            max_iterations: 10,
-        },
-    };
+    let effects = [Effect::Gravity].into_iter().collect();
+    let model = common::pinned_link(pin, vec![drive], effects, Vector3::zeros());
+    let config = common::projected(Method::Rk4, 1e-3);
     Simulation::new(model, config, &InitialConditions::default()).expect("assembles")
 }
 

@@ -3,21 +3,11 @@
 
 use crate::common;
 
-use flexdyn::dynamics::Stabilization;
 use flexdyn::integrate::Method;
 use flexdyn::model::Effect;
-use flexdyn::sim::{InitialConditions, Simulation, SolverConfig};
+use flexdyn::sim::{InitialConditions, Simulation};
 
-fn config(method: Method, step: f64) -> SolverConfig {
-    SolverConfig {
-        method,
-        step,
-        stabilization: Stabilization::Projection {
-            tolerance: 1e-12,
-            max_iterations: 10,
-        },
-    }
-}
+use crate::common::projected as config;
 
 /// Pin angle after `t_end`.
 fn pin_angle(model: flexdyn::model::Model, h: f64, t_end: f64) -> f64 {
