@@ -75,6 +75,15 @@ impl EnvelopeLdl {
         self.a[self.start[i] + j - self.env[i]] += v;
     }
 
+    /// Row i's stored entries in columns j0..j0 + len (inside the envelope,
+    /// j0 + len ≤ i + 1), for callers that accumulate a run of columns.
+    #[inline]
+    pub fn row_span_mut(&mut self, i: usize, j0: usize, len: usize) -> &mut [f64] {
+        debug_assert!(j0 >= self.env[i] && j0 + len <= i + 1);
+        let o = self.start[i] + j0 - self.env[i];
+        &mut self.a[o..o + len]
+    }
+
     /// The stored part of row i below the diagonal, columns env[i]..i.
     fn row(&self, i: usize) -> &[f64] {
         &self.a[self.start[i]..self.start[i] + i - self.env[i]]

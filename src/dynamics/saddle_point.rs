@@ -126,16 +126,16 @@ fn add_pair_products(
     rows_k: usize,
     zk: &[f64],
 ) {
-    for r in 0..rows_j {
+    for (r, a) in zj.chunks_exact(dof).take(rows_j).enumerate() {
+        // Row i's columns l = row0_k..=min(row0_k + rows_k − 1, i), contiguous.
         let i = row0_j + r;
-        let a = &zj[r * dof..(r + 1) * dof];
-        for c in 0..rows_k {
-            let l = row0_k + c;
-            if l > i {
-                break;
-            }
-            let b = &zk[c * dof..(c + 1) * dof];
-            schur.add(i, l, a.iter().zip(b).map(|(x, y)| x * y).sum());
+        if row0_k > i {
+            break;
+        }
+        let len = rows_k.min(i + 1 - row0_k);
+        let row = schur.row_span_mut(i, row0_k, len);
+        for (s, b) in row.iter_mut().zip(zk.chunks_exact(dof)) {
+            *s += a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         }
     }
 }
