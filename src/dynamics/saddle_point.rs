@@ -73,7 +73,7 @@ pub fn factor_schur(ws: &mut Workspace) -> bool {
             let (Some(jac), Some(z)) = (blk.jacobian_t[s].as_ref(), z[s].as_mut()) else {
                 continue;
             };
-            z.copy_from(jac);
+            z.as_mut_slice().copy_from_slice(jac.as_slice());
             let b = blk.bodies[s].expect("a block side with a Jacobian acts on a body");
             let dof = z.nrows();
             if dof == 0 {
@@ -95,8 +95,8 @@ pub fn factor_schur(ws: &mut Workspace) -> bool {
         let dof = zj.nrows();
         let (zj, zk) = (zj.as_slice(), zk.as_slice());
         match dof {
-            6 => add_pair_products(schur, 6, bj.row0, bj.rows, zj, bk.row0, bk.rows, zk),
-            n => add_pair_products(schur, n, bj.row0, bj.rows, zj, bk.row0, bk.rows, zk),
+            6 => add_pair_products_sized::<6>(schur, bj.row0, zj, bk.row0, bk.rows, zk),
+            n => add_pair_products(schur, n, bj.row0, zj, bk.row0, bk.rows, zk),
         }
     }
     schur.factor();
@@ -114,30 +114,57 @@ pub fn factor_schur(ws: &mut Workspace) -> bool {
 
 /// S_il += z_j,rᵀ z_k,c for the rows i = row0_j + r ≥ l = row0_k + c of
 /// two block sides on one body (dof × rows column-major Z's).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn add_pair_products(
     schur: &mut super::kkt::EnvelopeLdl,
     dof: usize,
     row0_j: usize,
-    rows_j: usize,
     zj: &[f64],
     row0_k: usize,
     rows_k: usize,
     zk: &[f64],
 ) {
-    for (r, a) in zj.chunks_exact(dof).take(rows_j).enumerate() {
-        // Row i's columns l = row0_k..=min(row0_k + rows_k − 1, i), contiguous.
-        let i = row0_j + r;
-        if row0_k > i {
+    for (r, a) in zj.chunks_exact(dof).enumerate() {
+        let Some(row) = pair_row(schur, row0_j + r, row0_k, rows_k) else {
             break;
-        }
-        let len = rows_k.min(i + 1 - row0_k);
-        let row = schur.row_span_mut(i, row0_k, len);
+        };
         for (s, b) in row.iter_mut().zip(zk.chunks_exact(dof)) {
             *s += a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         }
     }
+}
+
+/// `add_pair_products` for dof = N known at compile time: the same sums in
+/// the same order, unrolled.
+fn add_pair_products_sized<const N: usize>(
+    schur: &mut super::kkt::EnvelopeLdl,
+    row0_j: usize,
+    zj: &[f64],
+    row0_k: usize,
+    rows_k: usize,
+    zk: &[f64],
+) {
+    let (zj, _) = zj.as_chunks::<N>();
+    let (zk, _) = zk.as_chunks::<N>();
+    for (r, a) in zj.iter().enumerate() {
+        let Some(row) = pair_row(schur, row0_j + r, row0_k, rows_k) else {
+            break;
+        };
+        for (s, b) in row.iter_mut().zip(zk) {
+            *s += (0..N).map(|k| a[k] * b[k]).sum::<f64>();
+        }
+    }
+}
+
+/// Row i's entries in the columns l = row0_k..=min(row0_k + rows_k − 1, i)
+/// of a pair product (contiguous in the skyline row); `None` if row0_k > i.
+#[inline(always)]
+fn pair_row(
+    schur: &mut super::kkt::EnvelopeLdl,
+    i: usize,
+    row0_k: usize,
+    rows_k: usize,
+) -> Option<&mut [f64]> {
+    (row0_k <= i).then(|| schur.row_span_mut(i, row0_k, rows_k.min(i + 1 - row0_k)))
 }
 
 /// Per block and side, a dof × rows matrix: Z = L⁻¹ Tᵀ Gᵀ (or, for the
