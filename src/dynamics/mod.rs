@@ -57,6 +57,7 @@ pub fn update_kinematics_and_mass(
     state: &State,
     ws: &mut Workspace,
 ) -> Result<(), String> {
+    ws.evaluated_at.valid = false;
     update_body_kinematics(&ws.layout, state, &mut ws.bodies);
     for (b, body) in model.bodies.iter().enumerate() {
         if !ws.mass_varies[b] {
@@ -205,7 +206,26 @@ fn apply_joint_effort(
 
 /// Stage 4: g, G, ∂g/∂t, ġ, γ.
 pub fn update_constraints(model: &Model, t: f64, ws: &mut Workspace) {
+    ws.evaluated_at.valid = false;
     evaluate_constraints(model, &ws.bodies, &mut ws.blocks, t, &mut ws.constraints);
+}
+
+/// Stages 1–2 and 4 at `state`, unless the workspace already holds them at
+/// exactly this point (see `EvaluationKey`): the monitoring after a step
+/// without projection evaluates them at the state the next step's first
+/// stage starts from. The reused values are bit-identical to new ones.
+pub fn update_kinematics_and_constraints(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+) -> Result<(), String> {
+    if ws.evaluated_at.holds(state, &ws.blocks) {
+        return Ok(());
+    }
+    update_kinematics_and_mass(model, state, ws)?;
+    update_constraints(model, state.t, ws);
+    ws.evaluated_at.record(state, &ws.blocks);
+    Ok(())
 }
 
 /// The right-hand side of the equations of motion at `state`: fills
@@ -240,9 +260,8 @@ fn evaluate(
     feeds_lagged_loads: bool,
 ) -> Result<(), String> {
     ws.evaluations += 1;
-    update_kinematics_and_mass(model, state, ws)?;
+    update_kinematics_and_constraints(model, state, ws)?;
     generalized_forces(model, state.t, ws);
-    update_constraints(model, state.t, ws);
     saddle_point::factor_schur_at(ws, state);
     // With M = (T L)(T L)ᵀ and Z = L⁻¹ Tᵀ Gᵀ: w = L⁻¹ Tᵀ f,
     // r = G M⁻¹ f − γ̂ = Zᵀ w − γ̂, S λ = r, v̇ = T L⁻ᵀ (w − Z λ).

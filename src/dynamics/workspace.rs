@@ -28,6 +28,50 @@ pub struct SchurKey {
     pub rank_deficient: bool,
 }
 
+/// The point (time, positions, velocities, friction modes) at which the
+/// workspace's body kinematics, mass factors and constraint values were
+/// last evaluated by `update_kinematics_and_constraints`, so that an
+/// evaluation at the same point is skipped.
+#[derive(Debug, Clone)]
+pub struct EvaluationKey {
+    /// False until then, and after any other update of those quantities.
+    pub valid: bool,
+    pub t: f64,
+    pub q: DVector<f64>,
+    pub v: DVector<f64>,
+    pub friction: Vec<Option<FrictionMode>>,
+}
+
+impl EvaluationKey {
+    /// Whether the key holds exactly `state` and the blocks' friction modes.
+    pub fn holds(&self, state: &super::State, blocks: &[ConstraintBlock]) -> bool {
+        let same = |a: &DVector<f64>, b: &DVector<f64>| {
+            a.len() == b.len()
+                && a.iter()
+                    .zip(b.iter())
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        self.valid
+            && self.t.to_bits() == state.t.to_bits()
+            && same(&self.q, &state.q)
+            && same(&self.v, &state.v)
+            && blocks
+                .iter()
+                .zip(&self.friction)
+                .all(|(b, f)| b.friction == *f)
+    }
+
+    pub fn record(&mut self, state: &super::State, blocks: &[ConstraintBlock]) {
+        self.valid = true;
+        self.t = state.t;
+        self.q.copy_from(&state.q);
+        self.v.copy_from(&state.v);
+        for (f, b) in self.friction.iter_mut().zip(blocks) {
+            *f = b.friction;
+        }
+    }
+}
+
 /// Two constraint blocks that act on the same body: (block j, side of j, block k, side of k, body), j ≥ k.
 pub type BlockPair = (usize, usize, usize, usize, usize);
 
@@ -59,6 +103,8 @@ pub struct Workspace {
     pub schur: EnvelopeLdl,
     /// The point `l_inv_gt` and `schur` belong to (see `SchurKey`).
     pub schur_key: SchurKey,
+    /// The point the kinematics and constraints belong to (see `EvaluationKey`).
+    pub evaluated_at: EvaluationKey,
     /// Generalized forces f.
     pub force: DVector<f64>,
     /// L⁻¹ Tᵀ f (see `forward`), then v̇.
@@ -172,7 +218,7 @@ impl Workspace {
             })
             .collect();
         let nv = layout.nv;
-        let key_friction = blocks.iter().map(|b| b.friction).collect();
+        let key_friction: Vec<_> = blocks.iter().map(|b| b.friction).collect();
         Workspace {
             bodies,
             inertia,
@@ -196,8 +242,15 @@ impl Workspace {
                 valid: false,
                 t: f64::NAN,
                 q: DVector::zeros(layout.nq),
-                friction: key_friction,
+                friction: key_friction.clone(),
                 rank_deficient: false,
+            },
+            evaluated_at: EvaluationKey {
+                valid: false,
+                t: f64::NAN,
+                q: DVector::zeros(layout.nq),
+                v: DVector::zeros(nv),
+                friction: key_friction,
             },
             force: DVector::zeros(nv),
             vdot: DVector::zeros(nv),

@@ -79,6 +79,8 @@ pub fn project_velocities(
 /// the projected v; g, G and ∂g/∂t do not depend on v, γ is left at the
 /// velocities before the projection (every `forward` recomputes it).
 pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
+    // v, the bodies' velocities and ġ change below.
+    ws.evaluated_at.valid = false;
     factor_schur_at(ws, state);
     let mut lambda = std::mem::take(&mut ws.lambda);
     lambda.copy_from(&ws.constraints.gdot);

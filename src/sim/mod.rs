@@ -13,8 +13,8 @@ use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
 use crate::dynamics::friction::FrictionMode;
 use crate::dynamics::{
-    forward_observing, update_constraints, update_kinematics_and_mass, Stabilization, State,
-    Workspace,
+    forward_observing, update_kinematics_and_constraints, update_kinematics_and_mass,
+    Stabilization, State, Workspace,
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions};
 use crate::integrate::{integrator_for, Integrator, Method};
@@ -246,11 +246,10 @@ impl Simulation {
     /// mass matrices and constraints, unless `evaluated`: the workspace
     /// already holds them, with ġ of the current velocities; no solve).
     fn monitor(&mut self, evaluated: bool) {
-        if !evaluated {
-            if update_kinematics_and_mass(&self.model, &self.state, &mut self.ws).is_err() {
-                return;
-            }
-            update_constraints(&self.model, self.state.t, &mut self.ws);
+        if !evaluated
+            && update_kinematics_and_constraints(&self.model, &self.state, &mut self.ws).is_err()
+        {
+            return;
         }
         let c = &self.ws.constraints;
         self.stats.residual_position_max = self.stats.residual_position_max.max(c.g.amax());
