@@ -68,9 +68,10 @@ impl EnvelopeLdl {
         self.a.fill(0.0);
     }
 
-    /// a[i][j] += v for j ≤ i inside the envelope (callers add the lower triangle).
-    #[inline]
-    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+    /// a[i][j] += v for j ≤ i inside the envelope (the tests' assembly; the
+    /// solver adds runs of columns through `row_span_mut`).
+    #[cfg(test)]
+    fn add(&mut self, i: usize, j: usize, v: f64) {
         debug_assert!(j <= i && j >= self.env[i]);
         self.a[self.start[i] + j - self.env[i]] += v;
     }
