@@ -34,7 +34,8 @@ use crate::model::{Attachment, JointKind, Model, Profile};
 use super::friction::FrictionMode;
 
 use super::kinematics::{
-    add_point_row, add_vector_row, frame_kinematics, BodyKinematics, FrameKinematics,
+    add_point_row, add_point_row_with, add_vector_row, frame_kinematics, BodyKinematics,
+    FrameKinematics,
 };
 
 /// The equations of one joint (and its prescribed-position drive, if any).
@@ -145,6 +146,24 @@ impl RowWriter<'_> {
         }
     }
 
+    /// `point_row` for c = σ e_i, whose body-frame value Aᵀc is σ times
+    /// row i of A (no product needed; the same values).
+    fn axis_point_row(&mut self, side: usize, i: usize, sigma: f64) {
+        if let (Some(b), Some(jac)) = (self.sides[side].body, self.jacobian_t[side].as_mut()) {
+            let bk = &self.bodies[b];
+            let c = Vector3::ith(i, sigma);
+            let c_b = bk.rotation.row(i).transpose() * sigma;
+            add_point_row_with(
+                self.model,
+                self.sides[side],
+                &self.frames[side],
+                &c,
+                &c_b,
+                jac.column_mut(self.local),
+            );
+        }
+    }
+
     fn vector_row(&mut self, side: usize, v: &AttachedVector, c: &Vector3<f64>) {
         if let (Some(b), Some(jac)) = (self.sides[side].body, self.jacobian_t[side].as_mut()) {
             add_vector_row(
@@ -189,10 +208,9 @@ impl RowWriter<'_> {
 
     /// (P_c − P_p)_i = 0.
     fn point_coincidence(&mut self, i: usize) {
-        let e = Vector3::ith(i, 1.0);
         let [fp, fc] = self.frames;
-        self.point_row(CHILD, &e);
-        self.point_row(PARENT, &-e);
+        self.axis_point_row(CHILD, i, 1.0);
+        self.axis_point_row(PARENT, i, -1.0);
         let g = (fc.pos - fp.pos)[i];
         let gdot = (fc.vel - fp.vel)[i];
         let gamma = -(fc.acc_v - fp.acc_v)[i];

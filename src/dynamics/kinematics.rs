@@ -206,17 +206,29 @@ pub fn add_point_row(
     att: &Attachment,
     fk: &FrameKinematics,
     c: &Vector3<f64>,
-    mut out: DVectorViewMut<f64>,
+    out: DVectorViewMut<f64>,
 ) {
     let c_b = bk.rotation.transpose() * c;
-    let th = fk.s_body.cross(&c_b);
+    add_point_row_with(model, att, fk, c, &c_b, out);
+}
+
+/// `add_point_row` with c_b = Aᵀc given (for c = ±e_i it is ±row i of A).
+pub fn add_point_row_with(
+    model: &Model,
+    att: &Attachment,
+    fk: &FrameKinematics,
+    c: &Vector3<f64>,
+    c_b: &Vector3<f64>,
+    mut out: DVectorViewMut<f64>,
+) {
+    let th = fk.s_body.cross(c_b);
     for k in 0..3 {
         out[k] += c[k];
         out[3 + k] += th[k];
     }
     if let Some((phi_t, _)) = node_shapes(model, att) {
         let mut rest = out.rows_mut(6, phi_t.ncols());
-        rest.gemv_tr(1.0, phi_t, &c_b, 1.0);
+        rest.gemv_tr(1.0, phi_t, c_b, 1.0);
     }
 }
 
