@@ -68,11 +68,21 @@ impl EnvelopeLdl {
         self.a.fill(0.0);
     }
 
-    /// a[i][j] += v for j ≤ i inside the envelope (callers add the lower triangle).
-    #[inline]
-    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+    /// a[i][j] += v for j ≤ i inside the envelope (the tests' assembly; the
+    /// solver adds runs of columns through `row_span_mut`).
+    #[cfg(test)]
+    fn add(&mut self, i: usize, j: usize, v: f64) {
         debug_assert!(j <= i && j >= self.env[i]);
         self.a[self.start[i] + j - self.env[i]] += v;
+    }
+
+    /// Row i's stored entries in columns j0..j0 + len (inside the envelope,
+    /// j0 + len ≤ i + 1), for callers that accumulate a run of columns.
+    #[inline]
+    pub fn row_span_mut(&mut self, i: usize, j0: usize, len: usize) -> &mut [f64] {
+        debug_assert!(j0 >= self.env[i] && j0 + len <= i + 1);
+        let o = self.start[i] + j0 - self.env[i];
+        &mut self.a[o..o + len]
     }
 
     /// The stored part of row i below the diagonal, columns env[i]..i.
