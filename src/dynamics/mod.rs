@@ -4,6 +4,7 @@
 //!
 //! Nothing here knows about ROS or MCAP.
 
+pub mod articulated_body;
 pub mod constraints;
 pub mod energy;
 pub mod forces;
@@ -238,6 +239,31 @@ pub fn forward(
     ws: &mut Workspace,
 ) -> Result<(), String> {
     evaluate(model, state, stabilization, ws, true)
+}
+
+/// v̇ only (`ws.vdot`; λ is not computed) at `state`: by the articulated-body
+/// recursion for a tree of rigid bodies (`ws.articulated`), which needs no
+/// constraint Jacobian, else by `forward`. Baumgarte terms act on the
+/// constraint equations, so they take the saddle-point path too. The
+/// explicit integrators' stages need nothing more.
+pub fn forward_accelerations(
+    model: &Model,
+    state: &State,
+    stabilization: &Stabilization,
+    ws: &mut Workspace,
+) -> Result<(), String> {
+    let baumgarte = matches!(stabilization, Stabilization::Baumgarte { .. });
+    let Some(mut tree) = ws.articulated.take().filter(|_| !baumgarte) else {
+        return forward(model, state, stabilization, ws);
+    };
+    ws.evaluations += 1;
+    let result = update_kinematics_and_mass(model, state, ws);
+    if result.is_ok() {
+        generalized_forces(model, state.t, ws);
+        tree.accelerations(model, ws);
+    }
+    ws.articulated = Some(tree);
+    result
 }
 
 /// `forward` for an observer (snapshots): the same evaluation, but it does

@@ -6,6 +6,7 @@ use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::model::{DriveKind, Effect, JointKind, Model};
 
+use super::articulated_body::ArticulatedTree;
 use super::constraints::{axis_basis, ConstraintBlock, ConstraintValues};
 use super::friction::FrictionMode;
 use super::geometric_stiffening::LaggedLoads;
@@ -89,6 +90,9 @@ pub struct Workspace {
     /// The blocks with a Coulomb-friction lock row (fixed at construction;
     /// empty for most models, so friction costs them nothing).
     pub friction_blocks: Vec<usize>,
+    /// The articulated-body recursion, for a tree of rigid bodies (it gives
+    /// v̇ without λ; `forward_accelerations`).
+    pub articulated: Option<ArticulatedTree>,
     pub constraints: ConstraintValues,
     /// (a₁, a₂, a) of every joint.
     pub joint_basis: Vec<[Vector3<f64>; 3]>,
@@ -221,6 +225,8 @@ impl Workspace {
             .collect();
         let nv = layout.nv;
         let key_friction: Vec<_> = blocks.iter().map(|b| b.friction).collect();
+        let articulated =
+            ArticulatedTree::for_model(model, blocks.iter().any(|b| b.friction.is_some()));
         Workspace {
             bodies,
             inertia,
@@ -233,6 +239,7 @@ impl Workspace {
                 .filter_map(|(i, b)| b.friction.is_some().then_some(i))
                 .collect(),
             blocks,
+            articulated,
             constraints: ConstraintValues::new(m),
             joint_basis,
             joint_drive,

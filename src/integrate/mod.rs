@@ -18,7 +18,7 @@ pub use generalized_alpha::GeneralizedAlpha;
 
 use nalgebra::DVector;
 
-use crate::dynamics::{forward, position_rates, Stabilization, State, Workspace};
+use crate::dynamics::{forward_accelerations, position_rates, Stabilization, State, Workspace};
 use crate::model::Model;
 
 /// The integrators of interface.md §2 `solver.integrator`.
@@ -158,7 +158,7 @@ pub fn derivative(
     qdot: &mut DVector<f64>,
     vdot: &mut DVector<f64>,
 ) -> Result<(), String> {
-    forward(model, state, stabilization, ws)?;
+    forward_accelerations(model, state, stabilization, ws)?;
     position_rates(&ws.layout, &state.q, &state.v, qdot);
     vdot.copy_from(&ws.vdot);
     Ok(())

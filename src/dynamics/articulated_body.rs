@@ -1,0 +1,271 @@
+//! The articulated-body algorithm (Featherstone, Rigid Body Dynamics
+//! Algorithms, 2008, §7.3) for a tree of rigid bodies, in the body
+//! coordinates of the state: O(N) with small dense blocks, and no
+//! constraint Jacobian. It gives the accelerations v̇ of the saddle-point
+//! system [M Gᵀ; G 0][v̇; λ] = [f; γ] without λ, on the constraint manifold
+//! (off it, the two differ by the drift they both leave to projection).
+//! Pinocchio and RBDL use the same recursion in joint coordinates.
+//!
+//! Spatial vectors here are (angular; linear) at each body's origin, world
+//! frame, with classical accelerations: V = (ω, Ṙ), V̇ = (ω̇, R̈). In the
+//! state's coordinates v = (Ṙ, ω̄), ω̄ = Aᵀω, so V̇ = (A ω̄̇, R̈), the spatial
+//! inertia is I = Q M̄ Qᵀ with Q = [[0, A], [A, 0]] (M̄ the body mass matrix,
+//! translation in the body frame), and the spatial force F = (A f_ω̄, f_R)
+//! from the generalized forces f.
+//!
+//! A joint j from parent p to child b, joint point J, d_p = J − R_p,
+//! d_b = R_b − J, r = R_b − R_p, axis z (world, fixed in p), relates
+//!   V̇_b = X V̇_p + S q̈ + c,  X = [[1, 0], [−r~, 1]],
+//! revolute/continuous (q̇ = z·(ω_b − ω_p)):
+//!   S = (z, z × d_b),  c = (ω_p × z q̇, (ω_p × z q̇) × d_b
+//!       + ω_p × (ω_p × d_p) + ω_b × (ω_b × d_b)),
+//! prismatic (q̇ = z·(Ṙ_b − Ṙ_p − ω_p × r)):
+//!   S = (0, z),  c = (0, ω_p × (ω_p × r) + 2 ω_p × z q̇),
+//! fixed: no S,  c = (0, ω_p × (ω_p × r)).
+//! Joint efforts and damping are already body forces in f, so the joint
+//! force along S is 0 in the recursion.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+use crate::model::{DriveKind, JointKind, Model};
+
+use super::Workspace;
+
+/// The tree in parent-first order, with the scratch of the recursion.
+#[derive(Debug, Clone)]
+pub struct ArticulatedTree {
+    /// Bodies, every parent before its children.
+    order: Vec<usize>,
+    /// Per body: its parent body (None: the ground) and its joint.
+    parent: Vec<Option<usize>>,
+    joint: Vec<usize>,
+    /// Per body: articulated inertia and bias force, S, c, U = I S,
+    /// D = Sᵀ U, u = −Sᵀ p, r = R_b − R_p, and V̇.
+    inertia: Vec<Matrix6<f64>>,
+    bias: Vec<Vector6<f64>>,
+    s: Vec<Vector6<f64>>,
+    c: Vector6s,
+    u_vec: Vec<Vector6<f64>>,
+    d: Vec<f64>,
+    u: Vec<f64>,
+    r: Vec<Vector3<f64>>,
+    acc: Vec<Vector6<f64>>,
+}
+
+type Vector6s = Vec<Vector6<f64>>;
+
+impl ArticulatedTree {
+    /// The recursion for `model`, if it applies: rigid bodies only, each the
+    /// child of exactly one revolute, continuous, prismatic or fixed tree
+    /// joint, no loop joints, no prescribed (position) drives and no joint
+    /// friction rows (`friction_rows`). Otherwise the saddle-point solve.
+    pub fn for_model(model: &Model, friction_rows: bool) -> Option<Self> {
+        let nb = model.bodies.len();
+        if nb == 0
+            || friction_rows
+            || model.bodies.iter().any(|b| b.flexible.is_some())
+            || model
+                .drives
+                .iter()
+                .any(|d| matches!(d.kind, DriveKind::Position(_)))
+        {
+            return None;
+        }
+        let mut parent = vec![None; nb];
+        let mut joint = vec![usize::MAX; nb];
+        for (ji, j) in model.joints.iter().enumerate() {
+            let supported = matches!(
+                j.kind,
+                JointKind::Revolute
+                    | JointKind::Continuous
+                    | JointKind::Prismatic
+                    | JointKind::Fixed
+            );
+            let child = j.child.body?;
+            if j.is_loop || !supported || joint[child] != usize::MAX || j.parent.body == Some(child)
+            {
+                return None;
+            }
+            joint[child] = ji;
+            parent[child] = j.parent.body;
+        }
+        if joint.contains(&usize::MAX) {
+            return None;
+        }
+        // Parent-first order (the tree joints form a forest rooted at the ground).
+        let mut order = Vec::with_capacity(nb);
+        let mut placed = vec![false; nb];
+        while order.len() < nb {
+            let before = order.len();
+            for b in 0..nb {
+                if !placed[b] && parent[b].is_none_or(|p| placed[p]) {
+                    placed[b] = true;
+                    order.push(b);
+                }
+            }
+            if order.len() == before {
+                return None;
+            }
+        }
+        Some(ArticulatedTree {
+            order,
+            parent,
+            joint,
+            inertia: vec![Matrix6::zeros(); nb],
+            bias: vec![Vector6::zeros(); nb],
+            s: vec![Vector6::zeros(); nb],
+            c: vec![Vector6::zeros(); nb],
+            u_vec: vec![Vector6::zeros(); nb],
+            d: vec![0.0; nb],
+            u: vec![0.0; nb],
+            r: vec![Vector3::zeros(); nb],
+            acc: vec![Vector6::zeros(); nb],
+        })
+    }
+
+    /// v̇ into `ws.vdot` from the kinematics, mass matrices and generalized
+    /// forces in `ws`.
+    pub fn accelerations(&mut self, model: &Model, ws: &mut Workspace) {
+        // Pass 1 (any order): spatial inertia and force, S and c of each joint.
+        for b in 0..self.order.len() {
+            let bk = &ws.bodies[b];
+            let a = &bk.rotation;
+            let o = ws.layout.v_offset[b];
+            let m = &ws.mass_body[b];
+            let block = |r: usize, c: usize| -> Matrix3<f64> {
+                a * m.fixed_view::<3, 3>(r, c) * a.transpose()
+            };
+            // I = Q M̄ Qᵀ: (ω, v) rows from M̄'s (rotation, translation) ones.
+            let mut inertia = Matrix6::zeros();
+            inertia.fixed_view_mut::<3, 3>(0, 0).copy_from(&block(3, 3));
+            inertia.fixed_view_mut::<3, 3>(0, 3).copy_from(&block(3, 0));
+            inertia.fixed_view_mut::<3, 3>(3, 0).copy_from(&block(0, 3));
+            inertia.fixed_view_mut::<3, 3>(3, 3).copy_from(&block(0, 0));
+            self.inertia[b] = inertia;
+            let torque = a * ws.force.fixed_rows::<3>(o + 3);
+            let force = ws.force.fixed_rows::<3>(o);
+            self.bias[b] =
+                -Vector6::new(torque.x, torque.y, torque.z, force[0], force[1], force[2]);
+
+            let joint = &model.joints[self.joint[b]];
+            let (r_p, w_p, v_p, rot_p) = match self.parent[b] {
+                Some(p) => {
+                    let pk = &ws.bodies[p];
+                    (
+                        pk.r_world,
+                        pk.rotation * pk.omega_body,
+                        pk.rdot_world,
+                        pk.rotation,
+                    )
+                }
+                None => (
+                    Vector3::zeros(),
+                    Vector3::zeros(),
+                    Vector3::zeros(),
+                    Matrix3::identity(),
+                ),
+            };
+            let w_b = a * bk.omega_body;
+            let joint_point = bk.r_world + a * joint.child.frame.translation.vector;
+            let d_p = joint_point - r_p;
+            let d_b = bk.r_world - joint_point;
+            let r = bk.r_world - r_p;
+            self.r[b] = r;
+            let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[self.joint[b]][2]);
+            let (s, c) = match joint.kind {
+                JointKind::Revolute | JointKind::Continuous => {
+                    let rate = z.dot(&(w_b - w_p));
+                    let wz = w_p.cross(&z) * rate;
+                    let lin =
+                        wz.cross(&d_b) + w_p.cross(&w_p.cross(&d_p)) + w_b.cross(&w_b.cross(&d_b));
+                    (stack(&z, &z.cross(&d_b)), stack(&wz, &lin))
+                }
+                JointKind::Prismatic => {
+                    let rate = z.dot(&(bk.rdot_world - v_p - w_p.cross(&r)));
+                    let lin = w_p.cross(&w_p.cross(&r)) + 2.0 * rate * w_p.cross(&z);
+                    (stack(&Vector3::zeros(), &z), stack(&Vector3::zeros(), &lin))
+                }
+                JointKind::Fixed | JointKind::Spherical => (
+                    Vector6::zeros(),
+                    stack(&Vector3::zeros(), &w_p.cross(&w_p.cross(&r))),
+                ),
+            };
+            self.s[b] = s;
+            self.c[b] = c;
+        }
+        // Pass 2, children first: articulated inertias and bias forces,
+        //   U = I S, D = Sᵀ U, u = −Sᵀ p,
+        //   Iᵃ = I − U Uᵀ/D, pᵃ = p + Iᵃ c + U u/D, passed on as Xᵀ Iᵃ X, Xᵀ pᵃ.
+        for k in (0..self.order.len()).rev() {
+            let b = self.order[k];
+            let (mut ia, mut pa) = (self.inertia[b], self.bias[b]);
+            let s = self.s[b];
+            if s != Vector6::zeros() {
+                let u_vec = ia * s;
+                let d = s.dot(&u_vec);
+                let u = -s.dot(&pa);
+                ia -= u_vec * u_vec.transpose() / d;
+                pa += ia * self.c[b] + u_vec * (u / d);
+                (self.u_vec[b], self.d[b], self.u[b]) = (u_vec, d, u);
+            } else {
+                pa += ia * self.c[b];
+            }
+            if let Some(p) = self.parent[b] {
+                let r = self.r[b];
+                self.inertia[p] += transform_inertia(&ia, &r);
+                // Xᵀ pᵃ = (pᵃ_ω + r × pᵃ_v, pᵃ_v).
+                let (pw, pv) = split(&pa);
+                self.bias[p] += stack(&(pw + r.cross(&pv)), &pv);
+            }
+        }
+        // Pass 3, parents first: V̇ = X V̇_p + c + S q̈, q̈ = (u − Uᵀ a′)/D.
+        for k in 0..self.order.len() {
+            let b = self.order[k];
+            let mut acc = self.c[b];
+            if let Some(p) = self.parent[b] {
+                let (aw, av) = split(&self.acc[p]);
+                acc += stack(&aw, &(av + aw.cross(&self.r[b])));
+            }
+            if self.s[b] != Vector6::zeros() {
+                let qdd = (self.u[b] - self.u_vec[b].dot(&acc)) / self.d[b];
+                acc += self.s[b] * qdd;
+            }
+            self.acc[b] = acc;
+            let (aw, av) = split(&acc);
+            let o = ws.layout.v_offset[b];
+            let wdot_body = ws.bodies[b].rotation.transpose() * aw;
+            ws.vdot.fixed_rows_mut::<3>(o).copy_from(&av);
+            ws.vdot.fixed_rows_mut::<3>(o + 3).copy_from(&wdot_body);
+        }
+    }
+}
+
+fn stack(top: &Vector3<f64>, bottom: &Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(top.x, top.y, top.z, bottom.x, bottom.y, bottom.z)
+}
+
+fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (
+        v.fixed_rows::<3>(0).into_owned(),
+        v.fixed_rows::<3>(3).into_owned(),
+    )
+}
+
+/// Xᵀ I X for X = [[1, 0], [K, 1]], K = −r~: with I = [[A, B], [Bᵀ, C]],
+///   [[A + KᵀBᵀ + B K + KᵀC K, B + KᵀC], [Bᵀ + C K, C]].
+fn transform_inertia(i: &Matrix6<f64>, r: &Vector3<f64>) -> Matrix6<f64> {
+    let a = i.fixed_view::<3, 3>(0, 0);
+    let b = i.fixed_view::<3, 3>(0, 3);
+    let c = i.fixed_view::<3, 3>(3, 3);
+    let k = -r.cross_matrix();
+    let kt = k.transpose();
+    let b_plus = b + kt * c;
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(a + b * k + kt * (b.transpose() + c * k)));
+    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b_plus);
+    out.fixed_view_mut::<3, 3>(3, 0)
+        .copy_from(&b_plus.transpose());
+    out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c);
+    out
+}

@@ -1,0 +1,169 @@
+//! The articulated-body recursion (dynamics/articulated_body.rs) against the
+//! saddle-point solve it replaces for trees of rigid bodies: the same v̇ at
+//! consistent states of spatial trees with revolute, continuous, prismatic
+//! and fixed joints, springs, joint damping and effort drives; and the
+//! models it must not take.
+
+use std::collections::BTreeMap;
+
+use flexdyn::dynamics::{forward, forward_accelerations, Stabilization};
+use flexdyn::integrate::Method;
+use flexdyn::model::{
+    Attachment, Drive, DriveKind, Effect, EffectSet, JointKind, Model, Signal, SpringDamper,
+};
+use flexdyn::sim::{InitialConditions, Simulation};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+use crate::common::{self, attach, projected, revolute_z, slender_link};
+
+fn at(link: &str, body: Option<usize>, xyz: [f64; 3], rpy: [f64; 3]) -> Attachment {
+    Attachment {
+        link: link.into(),
+        body,
+        frame: Isometry3::from_parts(
+            Translation3::new(xyz[0], xyz[1], xyz[2]),
+            UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+        ),
+        node: None,
+    }
+}
+
+/// A branched spatial tree: world —revolute (tilted axis)→ a —prismatic→
+/// slider —fixed→ block, and a —continuous (about y)→ b —revolute→ c, with
+/// a spring from c to the world, joint damping, and effort drives.
+fn branched_tree() -> Model {
+    let mut j0 = revolute_z(
+        "j0",
+        at("world", None, [0.1, 0.2, 0.0], [0.3, 0.0, 0.0]),
+        attach("a", Some(0), 0.0),
+        false,
+    );
+    j0.axis = Vector3::new(0.2, 0.5, 1.0).normalize();
+    j0.damping = 0.05;
+    let mut j1 = revolute_z(
+        "j1",
+        at("a", Some(0), [1.0, 0.0, 0.0], [0.0, 0.2, 0.0]),
+        attach("slider", Some(1), 0.0),
+        false,
+    );
+    j1.kind = JointKind::Prismatic;
+    j1.axis = Vector3::new(1.0, 0.3, 0.0).normalize();
+    let mut j2 = revolute_z(
+        "j2",
+        at("slider", Some(1), [0.5, 0.1, 0.0], [0.0, 0.0, 0.4]),
+        at("block", Some(2), [0.0, 0.0, 0.05], [0.1, 0.0, 0.0]),
+        false,
+    );
+    j2.kind = JointKind::Fixed;
+    let mut j3 = revolute_z(
+        "j3",
+        at("a", Some(0), [0.5, 0.0, 0.1], [0.0, 0.0, 0.0]),
+        attach("b", Some(3), 0.0),
+        false,
+    );
+    j3.kind = JointKind::Continuous;
+    j3.axis = Vector3::y();
+    let j4 = revolute_z(
+        "j4",
+        attach("b", Some(3), 1.0),
+        at("c", Some(4), [0.0, 0.0, 0.0], [0.0, 0.0, 0.7]),
+        false,
+    );
+    let spring = SpringDamper {
+        name: "s".into(),
+        stiffness: 20.0,
+        damping: 0.3,
+        rest_length: 0.5,
+        ends: [attach("c", Some(4), 0.8), attach("world", None, 1.5)],
+    };
+    Model {
+        name: "branched_tree".into(),
+        ground_links: vec!["world".into()],
+        bodies: vec![
+            slender_link("a", 2.0, 1.0),
+            slender_link("slider", 0.5, 0.5),
+            slender_link("block", 0.3, 0.2),
+            slender_link("b", 1.0, 1.0),
+            slender_link("c", 0.7, 0.8),
+        ],
+        joints: vec![j0, j1, j2, j3, j4],
+        springs: vec![spring],
+        drives: vec![
+            Drive {
+                joint: 0,
+                kind: DriveKind::Effort(Signal::Constant(1.5)),
+            },
+            Drive {
+                joint: 1,
+                kind: DriveKind::Effort(Signal::Constant(-2.0)),
+            },
+        ],
+        effects: [Effect::Gravity, Effect::Springs, Effect::JointDamping]
+            .into_iter()
+            .collect(),
+        gravity: Vector3::new(0.0, -9.81, 0.0),
+    }
+}
+
+/// Max |v̇_tree − v̇_saddle| over the states of a run of `model` from the
+/// initial joint rates `rates`, relative to max |v̇|.
+fn largest_difference(model: Model, rates: &[(usize, f64)]) -> f64 {
+    let initial = InitialConditions {
+        positions: BTreeMap::new(),
+        velocities: rates.iter().copied().collect(),
+    };
+    let mut sim =
+        Simulation::new(model, projected(Method::Rk4, 1e-3), &initial).expect("assembles");
+    assert!(sim.ws.articulated.is_some(), "the recursion applies");
+    let mut worst: f64 = 0.0;
+    for _ in 0..10 {
+        for _ in 0..50 {
+            sim.step().expect("no divergence");
+        }
+        forward(&sim.model, &sim.state, &Stabilization::None, &mut sim.ws).expect("saddle point");
+        let saddle = sim.ws.vdot.clone();
+        forward_accelerations(&sim.model, &sim.state, &Stabilization::None, &mut sim.ws)
+            .expect("tree");
+        let scale = saddle.amax().max(1.0);
+        worst = worst.max((&sim.ws.vdot - &saddle).amax() / scale);
+    }
+    worst
+}
+
+#[test]
+fn the_recursion_equals_the_saddle_point_solve_on_spatial_trees() {
+    let rates = [(0, 2.0), (1, -0.5), (3, 4.0), (4, -3.0)];
+    let d = largest_difference(branched_tree(), &rates);
+    assert!(d < 1e-10, "branched tree: {d:.2e}");
+    let d = largest_difference(common::double_pendulum(), &[(0, 3.0), (1, -5.0)]);
+    assert!(d < 1e-10, "double pendulum: {d:.2e}");
+}
+
+#[test]
+fn loops_flexible_links_friction_and_prescribed_joints_take_the_saddle_point_path() {
+    let path = |name: &str, overrides: &[&str]| {
+        common::scenes::simulation(name, overrides)
+            .ws
+            .articulated
+            .is_some()
+    };
+    assert!(path("double_pendulum", &[]));
+    assert!(!path("four_bar", &[]), "loop joint");
+    assert!(!path("flexible_pendulum", &[]), "flexible link");
+    assert!(!path("friction_pendulum", &[]), "friction lock row");
+    assert!(
+        !path("spin_up_beam", &["effects=[elasticity]"]),
+        "prescribed joint"
+    );
+    let mut rigid = common::double_pendulum();
+    rigid.effects = EffectSet::empty();
+    assert!(Simulation::new(
+        rigid,
+        projected(Method::Rk4, 1e-3),
+        &InitialConditions::default()
+    )
+    .expect("assembles")
+    .ws
+    .articulated
+    .is_some());
+}
