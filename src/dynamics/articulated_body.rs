@@ -27,7 +27,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
-use crate::model::{DriveKind, JointKind, Model};
+use crate::model::{DriveKind, JointKind, Model, RigidInertia};
 
 use super::Workspace;
 
@@ -131,17 +131,7 @@ impl ArticulatedTree {
             let bk = &ws.bodies[b];
             let a = &bk.rotation;
             let o = ws.layout.v_offset[b];
-            let m = &ws.mass_body[b];
-            let block = |r: usize, c: usize| -> Matrix3<f64> {
-                a * m.fixed_view::<3, 3>(r, c) * a.transpose()
-            };
-            // I = Q M̄ Qᵀ: (ω, v) rows from M̄'s (rotation, translation) ones.
-            let mut inertia = Matrix6::zeros();
-            inertia.fixed_view_mut::<3, 3>(0, 0).copy_from(&block(3, 3));
-            inertia.fixed_view_mut::<3, 3>(0, 3).copy_from(&block(3, 0));
-            inertia.fixed_view_mut::<3, 3>(3, 0).copy_from(&block(0, 3));
-            inertia.fixed_view_mut::<3, 3>(3, 3).copy_from(&block(0, 0));
-            self.inertia[b] = inertia;
+            self.inertia[b] = spatial_inertia(&model.bodies[b].inertia, a);
             let torque = a * ws.force.fixed_rows::<3>(o + 3);
             let force = ws.force.fixed_rows::<3>(o);
             self.bias[b] =
@@ -238,6 +228,22 @@ impl ArticulatedTree {
             ws.vdot.fixed_rows_mut::<3>(o + 3).copy_from(&wdot_body);
         }
     }
+}
+
+/// The spatial inertia at the body origin, world frame, (ω, v) order:
+///   I = [[A J̄ Aᵀ, h~], [−h~, m 1]],  h = A h̄,
+/// with J̄ the inertia about the origin and h̄ = m c̄ the first moment (body
+/// frame): the rigid body's M̄ in the coordinates of V (= Q M̄ Qᵀ).
+fn spatial_inertia(inertia: &RigidInertia, a: &Matrix3<f64>) -> Matrix6<f64> {
+    let j = a * inertia.inertia_origin * a.transpose();
+    let h = (a * inertia.first_moment).cross_matrix();
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
+    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&h);
+    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&-h);
+    out.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(Matrix3::identity() * inertia.mass));
+    out
 }
 
 fn stack(top: &Vector3<f64>, bottom: &Vector3<f64>) -> Vector6<f64> {

@@ -27,7 +27,7 @@
 //! prescribed coordinate; while it slips the row is empty (G row, g, γ = 0),
 //! which the factorisation drops as a zero pivot, so its λ is 0.
 
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector, DVectorViewMut, Vector3};
 
 use crate::model::{Attachment, JointKind, Model, Profile};
 
@@ -123,7 +123,8 @@ struct RowWriter<'a> {
     bodies: &'a [BodyKinematics],
     sides: [&'a Attachment; 2],
     frames: [FrameKinematics; 2],
-    jacobian_t: &'a mut [Option<DMatrix<f64>>; 2],
+    /// None: values only (g, ġ, ∂g/∂t, γ), the Jacobian left as it is.
+    jacobian_t: Option<&'a mut [Option<DMatrix<f64>>; 2]>,
     out: &'a mut ConstraintValues,
     row: usize,
     local: usize,
@@ -132,16 +133,29 @@ struct RowWriter<'a> {
 const PARENT: usize = 0;
 const CHILD: usize = 1;
 
+/// Body and Gᵀ column `local` of side `side`, when the Jacobian is written.
+fn side_column<'j>(
+    jacobian_t: &'j mut Option<&mut [Option<DMatrix<f64>>; 2]>,
+    sides: &[&Attachment; 2],
+    side: usize,
+    local: usize,
+) -> Option<(usize, DVectorViewMut<'j, f64>)> {
+    let b = sides[side].body?;
+    let jac = jacobian_t.as_mut()?[side].as_mut()?;
+    Some((b, jac.column_mut(local)))
+}
+
 impl RowWriter<'_> {
     fn point_row(&mut self, side: usize, c: &Vector3<f64>) {
-        if let (Some(b), Some(jac)) = (self.sides[side].body, self.jacobian_t[side].as_mut()) {
+        let column = side_column(&mut self.jacobian_t, &self.sides, side, self.local);
+        if let Some((b, col)) = column {
             add_point_row(
                 self.model,
                 &self.bodies[b],
                 self.sides[side],
                 &self.frames[side],
                 c,
-                jac.column_mut(self.local),
+                col,
             );
         }
     }
@@ -149,23 +163,24 @@ impl RowWriter<'_> {
     /// `point_row` for c = σ e_i, whose body-frame value Aᵀc is σ times
     /// row i of A (no product needed; the same values).
     fn axis_point_row(&mut self, side: usize, i: usize, sigma: f64) {
-        if let (Some(b), Some(jac)) = (self.sides[side].body, self.jacobian_t[side].as_mut()) {
-            let bk = &self.bodies[b];
+        let column = side_column(&mut self.jacobian_t, &self.sides, side, self.local);
+        if let Some((b, col)) = column {
             let c = Vector3::ith(i, sigma);
-            let c_b = bk.rotation.row(i).transpose() * sigma;
+            let c_b = self.bodies[b].rotation.row(i).transpose() * sigma;
             add_point_row_with(
                 self.model,
                 self.sides[side],
                 &self.frames[side],
                 &c,
                 &c_b,
-                jac.column_mut(self.local),
+                col,
             );
         }
     }
 
     fn vector_row(&mut self, side: usize, v: &AttachedVector, c: &Vector3<f64>) {
-        if let (Some(b), Some(jac)) = (self.sides[side].body, self.jacobian_t[side].as_mut()) {
+        let column = side_column(&mut self.jacobian_t, &self.sides, side, self.local);
+        if let Some((b, col)) = column {
             add_vector_row(
                 self.model,
                 &self.bodies[b],
@@ -173,7 +188,7 @@ impl RowWriter<'_> {
                 &v.body,
                 &v.reference,
                 c,
-                jac.column_mut(self.local),
+                col,
             );
         }
     }
@@ -275,18 +290,22 @@ impl RowWriter<'_> {
     }
 }
 
-/// Evaluate every constraint block: g, G, ∂g/∂t, ġ and γ at time t.
+/// Evaluate every constraint block: g, G, ∂g/∂t, ġ and γ at time t; with
+/// `jacobian` false the values only (G kept as it was: monitoring).
 pub fn evaluate_constraints(
     model: &Model,
     bodies: &[BodyKinematics],
     blocks: &mut [ConstraintBlock],
     t: f64,
     out: &mut ConstraintValues,
+    jacobian: bool,
 ) {
     for block in blocks.iter_mut() {
         let joint = &model.joints[block.joint];
-        for jac in block.jacobian_t.iter_mut().flatten() {
-            jac.as_mut_slice().fill(0.0);
+        if jacobian {
+            for jac in block.jacobian_t.iter_mut().flatten() {
+                jac.as_mut_slice().fill(0.0);
+            }
         }
         let frames = [
             frame_kinematics(model, bodies, &joint.parent),
@@ -298,7 +317,7 @@ pub fn evaluate_constraints(
             bodies,
             sides: [&joint.parent, &joint.child],
             frames,
-            jacobian_t: &mut block.jacobian_t,
+            jacobian_t: jacobian.then_some(&mut block.jacobian_t),
             out,
             row: block.row0,
             local: 0,

@@ -16,8 +16,8 @@ use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
 use crate::dynamics::friction::FrictionMode;
 use crate::dynamics::{
-    forward_observing, update_kinematics_and_constraints, update_kinematics_and_mass,
-    Stabilization, State, Workspace,
+    forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
+    update_kinematics_and_mass, Stabilization, State, Workspace,
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions};
 use crate::integrate::{integrator_for, Integrator, Method};
@@ -271,10 +271,18 @@ impl Simulation {
     /// mass matrices and constraints, unless `evaluated`: the workspace
     /// already holds them, with ġ of the current velocities; no solve).
     fn monitor(&mut self, evaluated: bool) {
-        if !evaluated
-            && update_kinematics_and_constraints(&self.model, &self.state, &mut self.ws).is_err()
-        {
-            return;
+        if !evaluated {
+            // The saddle-point path reuses this evaluation in the next
+            // step's first stage; the articulated-body path needs no G.
+            let (model, state, ws) = (&self.model, &self.state, &mut self.ws);
+            let updated = if ws.articulated.is_some() {
+                update_kinematics_and_constraint_values(model, state, ws)
+            } else {
+                update_kinematics_and_constraints(model, state, ws)
+            };
+            if updated.is_err() {
+                return;
+            }
         }
         self.note_rank_deficiency();
         self.joints.update(
