@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 
 use crate::model::{Joint, JointKind, Model};
 
-use super::kinematics::{frame_kinematics, FrameKinematics};
+use super::kinematics::{frame_kinematics, frame_pose, FrameKinematics};
 use super::Workspace;
 
 fn along(fk: &FrameKinematics, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
@@ -32,8 +32,7 @@ pub fn joint_coordinate(
             let (p1, p1d) = along(parent, a1);
             let (p2, p2d) = along(parent, a2);
             let (c1, c1d) = along(child, a1);
-            let x = c1.dot(&p1);
-            let y = c1.dot(&p2);
+            let (x, y) = (c1.dot(&p1), c1.dot(&p2));
             let xd = c1d.dot(&p1) + c1.dot(&p1d);
             let yd = c1d.dot(&p2) + c1.dot(&p2d);
             Some((y.atan2(x), (x * yd - y * xd) / (x * x + y * y)))
@@ -54,6 +53,29 @@ pub fn joint_coordinate_at(model: &Model, ws: &Workspace, ji: usize) -> Option<(
     let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
     let fc = frame_kinematics(model, &ws.bodies, &joint.child);
     joint_coordinate(joint, &ws.joint_basis[ji], &fp, &fc)
+}
+
+/// The coordinate of joint `ji` alone (no rate), from the frame poses:
+/// `joint_coordinate_at`'s first value at less cost.
+pub fn joint_position_at(model: &Model, ws: &Workspace, ji: usize) -> Option<f64> {
+    let joint = &model.joints[ji];
+    let (pos_p, axes_p) = frame_pose(model, &ws.bodies, &joint.parent);
+    let (pos_c, axes_c) = frame_pose(model, &ws.bodies, &joint.child);
+    let along = |axes: &[Vector3<f64>; 3], d: &Vector3<f64>| {
+        axes[0] * d[0] + axes[1] * d[1] + axes[2] * d[2]
+    };
+    let [a1, a2, a] = &ws.joint_basis[ji];
+    match joint.kind {
+        JointKind::Revolute | JointKind::Continuous => {
+            let c1 = along(&axes_c, a1);
+            Some(
+                c1.dot(&along(&axes_p, a2))
+                    .atan2(c1.dot(&along(&axes_p, a1))),
+            )
+        }
+        JointKind::Prismatic => Some((pos_c - pos_p).dot(&along(&axes_p, a))),
+        JointKind::Fixed | JointKind::Spherical => None,
+    }
 }
 
 /// The angle θ + 2πk nearest to `previous`: a rotation joint's coordinate

@@ -197,6 +197,53 @@ pub fn frame_kinematics(
     }
 }
 
+/// Origin and axes (world) of an attachment frame, without their rates:
+/// `frame_kinematics`'s `pos` and `axes` at less cost.
+pub fn frame_pose(
+    model: &Model,
+    bodies: &[BodyKinematics],
+    att: &Attachment,
+) -> (Vector3<f64>, [Vector3<f64>; 3]) {
+    let c_ref: Matrix3<f64> = att.frame.rotation.to_rotation_matrix().into_inner();
+    let s0 = att.frame.translation.vector;
+    let Some(b) = att.body else {
+        return (
+            s0,
+            [
+                c_ref.column(0).into(),
+                c_ref.column(1).into(),
+                c_ref.column(2).into(),
+            ],
+        );
+    };
+    let bk = &bodies[b];
+    let a = &bk.rotation;
+    match node_shapes(model, att) {
+        None => {
+            let axes = a * c_ref;
+            (
+                bk.r_world + a * s0,
+                [
+                    axes.column(0).into(),
+                    axes.column(1).into(),
+                    axes.column(2).into(),
+                ],
+            )
+        }
+        Some((phi_t, phi_r)) => {
+            let theta = phi_r * &bk.p;
+            let axis = |k: usize| -> Vector3<f64> {
+                let c = c_ref.column(k).into_owned();
+                a * (c + theta.cross(&c))
+            };
+            (
+                bk.r_world + a * (s0 + phi_t * &bk.p),
+                [axis(0), axis(1), axis(2)],
+            )
+        }
+    }
+}
+
 /// out += cᵀ ∂Ṗ/∂v_b: the row of a scalar c·P (c world) in body b's
 /// velocity coordinates, [cᵀ, (s̄ × Aᵀc)ᵀ, (Aᵀc)ᵀ Φ_t]. With c a force this
 /// is the generalized force of that force applied at P.

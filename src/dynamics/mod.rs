@@ -208,7 +208,14 @@ fn apply_joint_effort(
 /// Stage 4: g, G, ∂g/∂t, ġ, γ.
 pub fn update_constraints(model: &Model, t: f64, ws: &mut Workspace) {
     ws.evaluated_at.valid = false;
-    evaluate_constraints(model, &ws.bodies, &mut ws.blocks, t, &mut ws.constraints, true);
+    evaluate_constraints(
+        model,
+        &ws.bodies,
+        &mut ws.blocks,
+        t,
+        &mut ws.constraints,
+        true,
+    );
 }
 
 /// Stages 1–2 and the constraint values g, ġ, ∂g/∂t, γ at `state`, without
@@ -219,7 +226,14 @@ pub fn update_kinematics_and_constraint_values(
     ws: &mut Workspace,
 ) -> Result<(), String> {
     update_kinematics_and_mass(model, state, ws)?;
-    evaluate_constraints(model, &ws.bodies, &mut ws.blocks, state.t, &mut ws.constraints, false);
+    evaluate_constraints(
+        model,
+        &ws.bodies,
+        &mut ws.blocks,
+        state.t,
+        &mut ws.constraints,
+        false,
+    );
     Ok(())
 }
 

@@ -4,7 +4,7 @@
 //! leaves its URDF `<limit>` interval, which flexdyn reports but does not
 //! enforce.
 
-use crate::dynamics::joint_coordinates::{joint_coordinate_at, unwrap_angle};
+use crate::dynamics::joint_coordinates::{joint_position_at, unwrap_angle};
 use crate::dynamics::Workspace;
 use crate::model::{JointKind, Model};
 use crate::output::Snapshot;
@@ -110,7 +110,5 @@ fn is_rotation(model: &Model, ji: usize) -> bool {
 }
 
 fn coordinate(model: &Model, ws: &Workspace, ji: usize) -> f64 {
-    joint_coordinate_at(model, ws, ji)
-        .expect("a joint with a coordinate")
-        .0
+    joint_position_at(model, ws, ji).expect("a joint with a coordinate")
 }

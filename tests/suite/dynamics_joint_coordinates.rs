@@ -67,3 +67,39 @@ fn leaving_the_urdf_limits_is_reported_once_with_its_time() {
         "{warnings:?}"
     );
 }
+
+/// The position-only coordinate the tracking uses equals the first value
+/// of `joint_coordinate_at`, on rigid links and on a joint at a flexible
+/// beam's deformed tip.
+#[test]
+fn the_position_only_coordinate_equals_the_full_one() {
+    use flexdyn::dynamics::joint_coordinates::{joint_coordinate_at, joint_position_at};
+    let mut sims = vec![
+        common::scenes::simulation("double_pendulum", &[]),
+        common::scenes::simulation("andrews_squeezer", &["solver.step=1e-6"]),
+        Simulation::new(
+            common::flexible_pendulum_with_tip_mass(4),
+            common::projected(Method::Rk4, 1e-4),
+            &InitialConditions::default(),
+        )
+        .expect("assembles"),
+    ];
+    for sim in &mut sims {
+        for _ in 0..200 {
+            sim.step().expect("no divergence");
+        }
+        sim.observe().expect("observable");
+        for ji in 0..sim.model.joints.len() {
+            let full = joint_coordinate_at(&sim.model, &sim.ws, ji).map(|(q, _)| q);
+            let position = joint_position_at(&sim.model, &sim.ws, ji);
+            match (full, position) {
+                (Some(a), Some(b)) => assert!(
+                    (a - b).abs() < 1e-14,
+                    "{}: {a} {b}",
+                    sim.model.joints[ji].name
+                ),
+                (a, b) => assert_eq!(a, b),
+            }
+        }
+    }
+}
