@@ -25,7 +25,7 @@
 //! Joint efforts and damping are already body forces in f, so the joint
 //! force along S is 0 in the recursion.
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 
 use crate::model::{DriveKind, JointKind, Model, RigidInertia};
 
@@ -126,16 +126,42 @@ impl ArticulatedTree {
     /// v̇ into `ws.vdot` from the kinematics, mass matrices and generalized
     /// forces in `ws`.
     pub fn accelerations(&mut self, model: &Model, ws: &mut Workspace) {
-        // Pass 1 (any order): spatial inertia and force, S and c of each joint.
+        self.set_up(model, ws, Load::Forces);
+        self.solve();
+        let mut vdot = std::mem::take(&mut ws.vdot);
+        self.write(ws, &mut vdot);
+        ws.vdot = vdot;
+    }
+
+    /// The mass-weighted projection of the velocities onto the joints'
+    /// motion, v ← argmin ‖v′ − v‖_M over v′ = J q̇′ (J the tree's motion
+    /// subspace at the current positions): the recursion with the momenta
+    /// I V as applied forces and no velocity terms gives J (Jᵀ M J)⁻¹ Jᵀ M V.
+    /// It equals the saddle-point velocity projection on the manifold when
+    /// ∂g/∂t = 0, which holds here (no prescribed joints).
+    pub fn project_velocities(&mut self, model: &Model, ws: &Workspace, v: &mut DVector<f64>) {
+        self.set_up(model, ws, Load::Momenta);
+        self.solve();
+        self.write(ws, v);
+    }
+
+    /// Pass 1 (any order): spatial inertia, the applied load as bias
+    /// p = −F, and S, c and r of each body's joint.
+    fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) {
         for b in 0..self.order.len() {
             let bk = &ws.bodies[b];
             let a = &bk.rotation;
-            let o = ws.layout.v_offset[b];
-            self.inertia[b] = spatial_inertia(&model.bodies[b].inertia, a);
-            let torque = a * ws.force.fixed_rows::<3>(o + 3);
-            let force = ws.force.fixed_rows::<3>(o);
-            self.bias[b] =
-                -Vector6::new(torque.x, torque.y, torque.z, force[0], force[1], force[2]);
+            let inertia = spatial_inertia(&model.bodies[b].inertia, a);
+            let w_b = a * bk.omega_body;
+            self.bias[b] = -match load {
+                Load::Forces => {
+                    let o = ws.layout.v_offset[b];
+                    let torque = a * ws.force.fixed_rows::<3>(o + 3);
+                    stack(&torque, &ws.force.fixed_rows::<3>(o).into_owned())
+                }
+                Load::Momenta => inertia * stack(&w_b, &bk.rdot_world),
+            };
+            self.inertia[b] = inertia;
 
             let joint = &model.joints[self.joint[b]];
             let (r_p, w_p, v_p, rot_p) = match self.parent[b] {
@@ -155,13 +181,13 @@ impl ArticulatedTree {
                     Matrix3::identity(),
                 ),
             };
-            let w_b = a * bk.omega_body;
             let joint_point = bk.r_world + a * joint.child.frame.translation.vector;
             let d_p = joint_point - r_p;
             let d_b = bk.r_world - joint_point;
             let r = bk.r_world - r_p;
             self.r[b] = r;
             let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[self.joint[b]][2]);
+            let zero = Vector3::zeros();
             let (s, c) = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => {
                     let rate = z.dot(&(w_b - w_p));
@@ -173,16 +199,22 @@ impl ArticulatedTree {
                 JointKind::Prismatic => {
                     let rate = z.dot(&(bk.rdot_world - v_p - w_p.cross(&r)));
                     let lin = w_p.cross(&w_p.cross(&r)) + 2.0 * rate * w_p.cross(&z);
-                    (stack(&Vector3::zeros(), &z), stack(&Vector3::zeros(), &lin))
+                    (stack(&zero, &z), stack(&zero, &lin))
                 }
-                JointKind::Fixed | JointKind::Spherical => (
-                    Vector6::zeros(),
-                    stack(&Vector3::zeros(), &w_p.cross(&w_p.cross(&r))),
-                ),
+                JointKind::Fixed | JointKind::Spherical => {
+                    (Vector6::zeros(), stack(&zero, &w_p.cross(&w_p.cross(&r))))
+                }
             };
             self.s[b] = s;
-            self.c[b] = c;
+            self.c[b] = match load {
+                Load::Forces => c,
+                Load::Momenta => Vector6::zeros(),
+            };
         }
+    }
+
+    /// Passes 2 and 3 into `self.acc`.
+    fn solve(&mut self) {
         // Pass 2, children first: articulated inertias and bias forces,
         //   U = I S, D = Sᵀ U, u = −Sᵀ p,
         //   Iᵃ = I − U Uᵀ/D, pᵃ = p + Iᵃ c + U u/D, passed on as Xᵀ Iᵃ X, Xᵀ pᵃ.
@@ -221,13 +253,28 @@ impl ArticulatedTree {
                 acc += self.s[b] * qdd;
             }
             self.acc[b] = acc;
-            let (aw, av) = split(&acc);
-            let o = ws.layout.v_offset[b];
-            let wdot_body = ws.bodies[b].rotation.transpose() * aw;
-            ws.vdot.fixed_rows_mut::<3>(o).copy_from(&av);
-            ws.vdot.fixed_rows_mut::<3>(o + 3).copy_from(&wdot_body);
         }
     }
+
+    /// The spatial result (ω̇, R̈) of every body as state coordinates
+    /// (R̈, Aᵀω̇) into `out`.
+    fn write(&self, ws: &Workspace, out: &mut DVector<f64>) {
+        for (b, acc) in self.acc.iter().enumerate() {
+            let (aw, av) = split(acc);
+            let o = ws.layout.v_offset[b];
+            let body = ws.bodies[b].rotation.transpose() * aw;
+            out.fixed_rows_mut::<3>(o).copy_from(&av);
+            out.fixed_rows_mut::<3>(o + 3).copy_from(&body);
+        }
+    }
+}
+
+/// What the recursion is loaded with: the generalized forces (accelerations
+/// out) or the bodies' momenta (projected velocities out).
+#[derive(Debug, Clone, Copy)]
+enum Load {
+    Forces,
+    Momenta,
 }
 
 /// The spatial inertia at the body origin, world frame, (ω, v) order:

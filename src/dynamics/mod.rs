@@ -226,15 +226,21 @@ pub fn update_kinematics_and_constraint_values(
     ws: &mut Workspace,
 ) -> Result<(), String> {
     update_kinematics_and_mass(model, state, ws)?;
+    update_constraint_values(model, state.t, ws);
+    Ok(())
+}
+
+/// Stage 4 without G: g, ġ, ∂g/∂t, γ at the kinematics in `ws`.
+pub fn update_constraint_values(model: &Model, t: f64, ws: &mut Workspace) {
+    ws.evaluated_at.valid = false;
     evaluate_constraints(
         model,
         &ws.bodies,
         &mut ws.blocks,
-        state.t,
+        t,
         &mut ws.constraints,
         false,
     );
-    Ok(())
 }
 
 /// Stages 1–2 and 4 at `state`, unless the workspace already holds them at

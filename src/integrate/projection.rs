@@ -6,7 +6,10 @@
 use crate::dynamics::kinematics::update_body_velocities;
 use crate::dynamics::saddle_point::g_times;
 use crate::dynamics::saddle_point::{factor_schur_at, minv_gt_times};
-use crate::dynamics::{update_constraints, update_kinematics_and_mass, State, Workspace};
+use crate::dynamics::{
+    update_constraint_values, update_constraints, update_kinematics_and_constraint_values,
+    update_kinematics_and_mass, State, Workspace,
+};
 use crate::model::Model;
 
 /// Result of a position projection.
@@ -95,4 +98,41 @@ pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
     g_times(ws, &state.v, &mut gdot);
     gdot += &ws.constraints.g_t;
     ws.constraints.gdot = gdot;
+}
+
+/// The projection of a tree of rigid bodies (`ws.articulated`), without the
+/// saddle-point factorisation in the common case: positions are checked
+/// with the constraint values alone (after an explicit step they are
+/// usually within tolerance) and otherwise Gauss–Newton-projected as by
+/// `project_positions`; velocities by the articulated-body recursion
+/// (`ArticulatedTree::project_velocities`, the same mass-weighted
+/// projection). Afterwards the workspace holds the kinematics and the
+/// constraint values (not G) of the projected state, as monitoring needs.
+pub fn project_tree(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    tolerance: f64,
+    max_iterations: usize,
+) -> Result<ProjectionReport, String> {
+    update_kinematics_and_constraint_values(model, state, ws)?;
+    let residual = ws.constraints.g.amax();
+    let report = if residual <= tolerance {
+        ProjectionReport {
+            iterations: 0,
+            residual,
+            converged: true,
+        }
+    } else {
+        project_positions(model, state, ws, tolerance, max_iterations)?
+    };
+    let mut tree = ws
+        .articulated
+        .take()
+        .expect("project_tree needs the articulated-body recursion");
+    tree.project_velocities(model, ws, &mut state.v);
+    ws.articulated = Some(tree);
+    update_body_velocities(&ws.layout, state, &mut ws.bodies);
+    update_constraint_values(model, state.t, ws);
+    Ok(report)
 }

@@ -19,7 +19,7 @@ use crate::dynamics::{
     forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
     update_kinematics_and_mass, Stabilization, State, Workspace,
 };
-use crate::integrate::projection::{project_evaluated_velocities, project_positions};
+use crate::integrate::projection::{project_evaluated_velocities, project_positions, project_tree};
 use crate::integrate::{integrator_for, Integrator, Method};
 use crate::model::Model;
 use crate::output::{snapshot, Snapshot};
@@ -211,18 +211,19 @@ impl Simulation {
                     tolerance,
                     max_iterations,
                 } => {
-                    let r = project_positions(
-                        &self.model,
-                        &mut self.state,
-                        &mut self.ws,
-                        tolerance,
-                        max_iterations,
-                    )?;
+                    let (model, state, ws) = (&self.model, &mut self.state, &mut self.ws);
+                    let r = if ws.articulated.is_some() {
+                        project_tree(model, state, ws, tolerance, max_iterations)?
+                    } else {
+                        let r = project_positions(model, state, ws, tolerance, max_iterations)?;
+                        // project_positions evaluated the constraints at
+                        // these positions and velocities: the velocity
+                        // projection reuses them, and leaves ġ of the
+                        // projected v.
+                        project_evaluated_velocities(state, ws);
+                        r
+                    };
                     self.stats.projection_iterations = r.iterations;
-                    // project_positions evaluated the constraints at these
-                    // positions and velocities: the velocity projection
-                    // reuses them, and leaves ġ of the projected v.
-                    project_evaluated_velocities(&mut self.state, &mut self.ws);
                     evaluated = true;
                     Ok(())
                 }

@@ -167,3 +167,38 @@ fn loops_flexible_links_friction_and_prescribed_joints_take_the_saddle_point_pat
     .articulated
     .is_some());
 }
+
+/// The recursion's velocity projection (momenta as loads) equals the
+/// saddle-point one, v − M⁻¹Gᵀ S⁻¹ G v, for velocities pushed off the
+/// tangent space at a consistent configuration.
+#[test]
+fn the_recursion_projects_velocities_like_the_saddle_point() {
+    use flexdyn::dynamics::update_kinematics_and_mass;
+    use flexdyn::integrate::projection::project_velocities;
+    let rates = [(0, 2.0), (1, -0.5), (3, 4.0), (4, -3.0)];
+    let initial = InitialConditions {
+        positions: BTreeMap::new(),
+        velocities: rates.iter().copied().collect(),
+    };
+    let mut sim = Simulation::new(branched_tree(), projected(Method::Rk4, 1e-3), &initial)
+        .expect("assembles");
+    for _ in 0..300 {
+        sim.step().expect("no divergence");
+    }
+    // Off the tangent space by up to 0.1 (m/s, rad/s) in every coordinate.
+    for (i, v) in sim.state.v.iter_mut().enumerate() {
+        *v += 0.1 * ((i as f64 * 1.7).sin());
+    }
+    let mut saddle = sim.state.clone();
+    project_velocities(&sim.model, &mut saddle, &mut sim.ws).expect("saddle-point projection");
+    let mut tree_v = sim.state.v.clone();
+    update_kinematics_and_mass(&sim.model, &sim.state, &mut sim.ws).expect("kinematics");
+    let mut tree = sim.ws.articulated.take().expect("tree");
+    tree.project_velocities(&sim.model, &sim.ws, &mut tree_v);
+    let d = (&tree_v - &saddle.v).amax() / saddle.v.amax();
+    assert!(d < 1e-12, "velocity projections differ by {d:.2e}");
+    assert!(
+        (&tree_v - &sim.state.v).amax() > 1e-3,
+        "the projection moved v"
+    );
+}
