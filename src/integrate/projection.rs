@@ -7,8 +7,7 @@ use crate::dynamics::kinematics::update_body_velocities;
 use crate::dynamics::saddle_point::g_times;
 use crate::dynamics::saddle_point::{factor_schur_at, minv_gt_times};
 use crate::dynamics::{
-    update_constraint_values, update_constraints, update_kinematics_and_constraint_values,
-    update_kinematics_and_mass, State, Workspace,
+    update_constraint_values, update_constraints, update_kinematics_and_mass, State, Workspace,
 };
 use crate::model::Model;
 
@@ -101,13 +100,15 @@ pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
 }
 
 /// The projection of a tree of rigid bodies (`ws.articulated`), without the
-/// saddle-point factorisation in the common case: positions are checked
-/// with the constraint values alone (after an explicit step they are
-/// usually within tolerance) and otherwise Gauss–Newton-projected as by
-/// `project_positions`; velocities by the articulated-body recursion
+/// saddle-point factorisation in the common case: the velocities are
+/// projected by the articulated-body recursion
 /// (`ArticulatedTree::project_velocities`, the same mass-weighted
-/// projection). Afterwards the workspace holds the kinematics and the
-/// constraint values (not G) of the projected state, as monitoring needs.
+/// projection), then one evaluation of the constraint values checks the
+/// positions; only if they are outside tolerance (rare after an explicit
+/// step) are they Gauss–Newton-projected as by `project_positions` and the
+/// velocities projected again there. Afterwards the workspace holds the
+/// kinematics and the constraint values (not G) of the projected state, as
+/// monitoring needs.
 pub fn project_tree(
     model: &Model,
     state: &mut State,
@@ -115,17 +116,24 @@ pub fn project_tree(
     tolerance: f64,
     max_iterations: usize,
 ) -> Result<ProjectionReport, String> {
-    update_kinematics_and_constraint_values(model, state, ws)?;
+    update_kinematics_and_mass(model, state, ws)?;
+    project_tree_velocities(model, state, ws);
     let residual = ws.constraints.g.amax();
-    let report = if residual <= tolerance {
-        ProjectionReport {
+    if residual <= tolerance {
+        return Ok(ProjectionReport {
             iterations: 0,
             residual,
             converged: true,
-        }
-    } else {
-        project_positions(model, state, ws, tolerance, max_iterations)?
-    };
+        });
+    }
+    let report = project_positions(model, state, ws, tolerance, max_iterations)?;
+    project_tree_velocities(model, state, ws);
+    Ok(report)
+}
+
+/// v ← the recursion's projection at the kinematics in `ws`; then the
+/// bodies' velocities and the constraint values of the projected state.
+fn project_tree_velocities(model: &Model, state: &mut State, ws: &mut Workspace) {
     let mut tree = ws
         .articulated
         .take()
@@ -134,5 +142,4 @@ pub fn project_tree(
     ws.articulated = Some(tree);
     update_body_velocities(&ws.layout, state, &mut ws.bodies);
     update_constraint_values(model, state.t, ws);
-    Ok(report)
 }
