@@ -351,19 +351,18 @@ pub fn position_rates(
     v: &DVector<f64>,
     qdot: &mut DVector<f64>,
 ) {
+    let (q, v, qdot) = (q.as_slice(), v.as_slice(), qdot.as_mut_slice());
     for b in 0..layout.q_offset.len() {
         let (qo, vo, nm) = (layout.q_offset[b], layout.v_offset[b], layout.modes[b]);
-        for k in 0..3 {
-            qdot[qo + k] = v[vo + k];
-        }
-        let (x, y, z, w) = (q[qo + 3], q[qo + 4], q[qo + 5], q[qo + 6]);
-        let (wx, wy, wz) = (v[vo + 3], v[vo + 4], v[vo + 5]);
-        qdot[qo + 3] = 0.5 * (w * wx + y * wz - z * wy);
-        qdot[qo + 4] = 0.5 * (w * wy + z * wx - x * wz);
-        qdot[qo + 5] = 0.5 * (w * wz + x * wy - y * wx);
-        qdot[qo + 6] = -0.5 * (x * wx + y * wy + z * wz);
-        for k in 0..nm {
-            qdot[qo + 7 + k] = v[vo + 6 + k];
-        }
+        let (qb, vb) = (&q[qo..qo + 7], &v[vo..vo + 6 + nm]);
+        let out = &mut qdot[qo..qo + 7 + nm];
+        out[..3].copy_from_slice(&vb[..3]);
+        let (x, y, z, w) = (qb[3], qb[4], qb[5], qb[6]);
+        let (wx, wy, wz) = (vb[3], vb[4], vb[5]);
+        out[3] = 0.5 * (w * wx + y * wz - z * wy);
+        out[4] = 0.5 * (w * wy + z * wx - x * wz);
+        out[5] = 0.5 * (w * wz + x * wy - y * wx);
+        out[6] = -0.5 * (x * wx + y * wy + z * wz);
+        out[7..].copy_from_slice(&vb[6..]);
     }
 }
