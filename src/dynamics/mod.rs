@@ -207,15 +207,23 @@ fn apply_joint_effort(
 
 /// Stage 4: g, G, ∂g/∂t, ġ, γ.
 pub fn update_constraints(model: &Model, t: f64, ws: &mut Workspace) {
+    constraint_stage(model, t, ws, true);
+}
+
+/// Stage 4 without G: g, ġ, ∂g/∂t, γ at the kinematics in `ws`.
+pub fn update_constraint_values(model: &Model, t: f64, ws: &mut Workspace) {
+    constraint_stage(model, t, ws, false);
+}
+
+fn constraint_stage(model: &Model, t: f64, ws: &mut Workspace, jacobian: bool) {
     ws.evaluated_at.valid = false;
-    evaluate_constraints(
-        model,
-        &ws.bodies,
-        &mut ws.blocks,
-        t,
-        &mut ws.constraints,
-        true,
-    );
+    let Workspace {
+        bodies,
+        blocks,
+        constraints,
+        ..
+    } = ws;
+    evaluate_constraints(model, bodies, blocks, t, constraints, jacobian);
 }
 
 /// Stages 1–2 and the constraint values g, ġ, ∂g/∂t, γ at `state`, without
@@ -228,19 +236,6 @@ pub fn update_kinematics_and_constraint_values(
     update_kinematics_and_mass(model, state, ws)?;
     update_constraint_values(model, state.t, ws);
     Ok(())
-}
-
-/// Stage 4 without G: g, ġ, ∂g/∂t, γ at the kinematics in `ws`.
-pub fn update_constraint_values(model: &Model, t: f64, ws: &mut Workspace) {
-    ws.evaluated_at.valid = false;
-    evaluate_constraints(
-        model,
-        &ws.bodies,
-        &mut ws.blocks,
-        t,
-        &mut ws.constraints,
-        false,
-    );
 }
 
 /// Stages 1–2 and 4 at `state`, unless the workspace already holds them at
