@@ -44,15 +44,13 @@ pub struct ArticulatedTree {
     inertia: Vec<Matrix6<f64>>,
     bias: Vec<Vector6<f64>>,
     s: Vec<Vector6<f64>>,
-    c: Vector6s,
+    c: Vec<Vector6<f64>>,
     u_vec: Vec<Vector6<f64>>,
     d: Vec<f64>,
     u: Vec<f64>,
     r: Vec<Vector3<f64>>,
     acc: Vec<Vector6<f64>>,
 }
-
-type Vector6s = Vec<Vector6<f64>>;
 
 impl ArticulatedTree {
     /// The recursion for `model`, if it applies: rigid bodies only, each the

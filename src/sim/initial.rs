@@ -78,12 +78,10 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
     let ws0 = Workspace::new(model);
     let mut state = State::zero(&ws0.layout);
     let mut holds = held(&mut initial.positions.keys().copied(), &value);
-    let continued = if model.joints.iter().any(|j| j.is_loop) {
+    let by_continuation = model.joints.iter().any(|j| j.is_loop).then(|| {
         assemble_by_continuation(model, &ws0, &mut holds, initial, &value, &rate, &mut state)
-    } else {
-        Err(String::new())
-    };
-    if let Err(why) = continued {
+    });
+    if !matches!(by_continuation, Some(Ok(()))) {
         // Without loops, or with every joint of a loop requested (values
         // consistent only at the end of the path): one Newton solve from
         // the tree configuration at the requested values.
@@ -92,10 +90,9 @@ pub fn assemble_initial_state(model: &Model, initial: &InitialConditions) -> Res
             initial.positions.get(&ji).copied()
         })?;
         if !report.converged {
-            return Err(if why.is_empty() {
-                not_assembled("at the requested joint values", &report)
-            } else {
-                why
+            return Err(match by_continuation {
+                Some(Err(why)) => why,
+                _ => not_assembled("at the requested joint values", &report),
             });
         }
     }
