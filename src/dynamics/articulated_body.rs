@@ -34,22 +34,28 @@ use super::Workspace;
 /// The tree in parent-first order, with the scratch of the recursion.
 #[derive(Debug, Clone)]
 pub struct ArticulatedTree {
-    /// Bodies, every parent before its children.
-    order: Vec<usize>,
-    /// Per body: its parent body (None: the ground) and its joint.
-    parent: Vec<Option<usize>>,
-    joint: Vec<usize>,
-    /// Per body: articulated inertia and bias force, S, c, U = I S,
-    /// D = Sᵀ U, u = −Sᵀ p, r = R_b − R_p, and V̇.
-    inertia: Vec<Matrix6<f64>>,
-    bias: Vec<Vector6<f64>>,
-    s: Vec<Vector6<f64>>,
-    c: Vec<Vector6<f64>>,
-    u_vec: Vec<Vector6<f64>>,
-    d: Vec<f64>,
-    u: Vec<f64>,
-    r: Vec<Vector3<f64>>,
-    acc: Vec<Vector6<f64>>,
+    /// Every parent before its children.
+    nodes: Vec<Node>,
+}
+
+/// One body of the recursion and its joint to the parent.
+#[derive(Debug, Clone)]
+struct Node {
+    body: usize,
+    /// The parent's body and its index in `nodes` (None: the ground).
+    parent: Option<(usize, usize)>,
+    joint: usize,
+    /// Articulated inertia and bias force, S, c, U = I S, D = Sᵀ U,
+    /// u = −Sᵀ p, r = R_b − R_p, and V̇.
+    inertia: Matrix6<f64>,
+    bias: Vector6<f64>,
+    s: Vector6<f64>,
+    c: Vector6<f64>,
+    u_vec: Vector6<f64>,
+    d: f64,
+    u: f64,
+    r: Vector3<f64>,
+    acc: Vector6<f64>,
 }
 
 impl ArticulatedTree {
@@ -105,20 +111,28 @@ impl ArticulatedTree {
                 return None;
             }
         }
-        Some(ArticulatedTree {
-            order,
-            parent,
-            joint,
-            inertia: vec![Matrix6::zeros(); nb],
-            bias: vec![Vector6::zeros(); nb],
-            s: vec![Vector6::zeros(); nb],
-            c: vec![Vector6::zeros(); nb],
-            u_vec: vec![Vector6::zeros(); nb],
-            d: vec![0.0; nb],
-            u: vec![0.0; nb],
-            r: vec![Vector3::zeros(); nb],
-            acc: vec![Vector6::zeros(); nb],
-        })
+        let mut index = vec![0; nb];
+        for (k, &b) in order.iter().enumerate() {
+            index[b] = k;
+        }
+        let nodes = order
+            .iter()
+            .map(|&b| Node {
+                body: b,
+                parent: parent[b].map(|p| (p, index[p])),
+                joint: joint[b],
+                inertia: Matrix6::zeros(),
+                bias: Vector6::zeros(),
+                s: Vector6::zeros(),
+                c: Vector6::zeros(),
+                u_vec: Vector6::zeros(),
+                d: 0.0,
+                u: 0.0,
+                r: Vector3::zeros(),
+                acc: Vector6::zeros(),
+            })
+            .collect();
+        Some(ArticulatedTree { nodes })
     }
 
     /// v̇ into `ws.vdot` from the kinematics, mass matrices and generalized
@@ -146,12 +160,13 @@ impl ArticulatedTree {
     /// Pass 1 (any order): spatial inertia, the applied load as bias
     /// p = −F, and S, c and r of each body's joint.
     fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) {
-        for b in 0..self.order.len() {
+        for node in &mut self.nodes {
+            let b = node.body;
             let bk = &ws.bodies[b];
             let a = &bk.rotation;
             let inertia = spatial_inertia(&model.bodies[b].inertia, a);
             let w_b = a * bk.omega_body;
-            self.bias[b] = -match load {
+            node.bias = -match load {
                 Load::Forces => {
                     let o = ws.layout.v_offset[b];
                     let torque = a * ws.force.fixed_rows::<3>(o + 3);
@@ -159,11 +174,11 @@ impl ArticulatedTree {
                 }
                 Load::Momenta => inertia * stack(&w_b, &bk.rdot_world),
             };
-            self.inertia[b] = inertia;
+            node.inertia = inertia;
 
-            let joint = &model.joints[self.joint[b]];
-            let (r_p, w_p, v_p, rot_p) = match self.parent[b] {
-                Some(p) => {
+            let joint = &model.joints[node.joint];
+            let (r_p, w_p, v_p, rot_p) = match node.parent {
+                Some((p, _)) => {
                     let pk = &ws.bodies[p];
                     (
                         pk.r_world,
@@ -183,8 +198,8 @@ impl ArticulatedTree {
             let d_p = joint_point - r_p;
             let d_b = bk.r_world - joint_point;
             let r = bk.r_world - r_p;
-            self.r[b] = r;
-            let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[self.joint[b]][2]);
+            node.r = r;
+            let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[node.joint][2]);
             let zero = Vector3::zeros();
             let (s, c) = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => {
@@ -203,64 +218,67 @@ impl ArticulatedTree {
                     (Vector6::zeros(), stack(&zero, &w_p.cross(&w_p.cross(&r))))
                 }
             };
-            self.s[b] = s;
-            self.c[b] = match load {
+            node.s = s;
+            node.c = match load {
                 Load::Forces => c,
                 Load::Momenta => Vector6::zeros(),
             };
         }
     }
 
-    /// Passes 2 and 3 into `self.acc`.
+    /// Passes 2 and 3 into each node's `acc`.
     fn solve(&mut self) {
         // Pass 2, children first: articulated inertias and bias forces,
         //   U = I S, D = Sᵀ U, u = −Sᵀ p,
         //   Iᵃ = I − U Uᵀ/D, pᵃ = p + Iᵃ c + U u/D, passed on as Xᵀ Iᵃ X, Xᵀ pᵃ.
-        for k in (0..self.order.len()).rev() {
-            let b = self.order[k];
-            let (mut ia, mut pa) = (self.inertia[b], self.bias[b]);
-            let s = self.s[b];
+        for k in (0..self.nodes.len()).rev() {
+            let (before, rest) = self.nodes.split_at_mut(k);
+            let node = &mut rest[0];
+            let (mut ia, mut pa) = (node.inertia, node.bias);
+            let s = node.s;
             if s != Vector6::zeros() {
                 let u_vec = ia * s;
                 let d = s.dot(&u_vec);
                 let u = -s.dot(&pa);
                 ia -= u_vec * u_vec.transpose() / d;
-                pa += ia * self.c[b] + u_vec * (u / d);
-                (self.u_vec[b], self.d[b], self.u[b]) = (u_vec, d, u);
+                pa += ia * node.c + u_vec * (u / d);
+                (node.u_vec, node.d, node.u) = (u_vec, d, u);
             } else {
-                pa += ia * self.c[b];
+                pa += ia * node.c;
             }
-            if let Some(p) = self.parent[b] {
-                let r = self.r[b];
-                self.inertia[p] += transform_inertia(&ia, &r);
+            if let Some((_, p)) = node.parent {
+                let r = node.r;
+                let parent = &mut before[p];
+                parent.inertia += transform_inertia(&ia, &r);
                 // Xᵀ pᵃ = (pᵃ_ω + r × pᵃ_v, pᵃ_v).
                 let (pw, pv) = split(&pa);
-                self.bias[p] += stack(&(pw + r.cross(&pv)), &pv);
+                parent.bias += stack(&(pw + r.cross(&pv)), &pv);
             }
         }
         // Pass 3, parents first: V̇ = X V̇_p + c + S q̈, q̈ = (u − Uᵀ a′)/D.
-        for k in 0..self.order.len() {
-            let b = self.order[k];
-            let mut acc = self.c[b];
-            if let Some(p) = self.parent[b] {
-                let (aw, av) = split(&self.acc[p]);
-                acc += stack(&aw, &(av + aw.cross(&self.r[b])));
+        for k in 0..self.nodes.len() {
+            let (before, rest) = self.nodes.split_at_mut(k);
+            let node = &mut rest[0];
+            let mut acc = node.c;
+            if let Some((_, p)) = node.parent {
+                let (aw, av) = split(&before[p].acc);
+                acc += stack(&aw, &(av + aw.cross(&node.r)));
             }
-            if self.s[b] != Vector6::zeros() {
-                let qdd = (self.u[b] - self.u_vec[b].dot(&acc)) / self.d[b];
-                acc += self.s[b] * qdd;
+            if node.s != Vector6::zeros() {
+                let qdd = (node.u - node.u_vec.dot(&acc)) / node.d;
+                acc += node.s * qdd;
             }
-            self.acc[b] = acc;
+            node.acc = acc;
         }
     }
 
     /// The spatial result (ω̇, R̈) of every body as state coordinates
     /// (R̈, Aᵀω̇) into `out`.
     fn write(&self, ws: &Workspace, out: &mut DVector<f64>) {
-        for (b, acc) in self.acc.iter().enumerate() {
-            let (aw, av) = split(acc);
-            let o = ws.layout.v_offset[b];
-            let body = ws.bodies[b].rotation.transpose() * aw;
+        for node in &self.nodes {
+            let (aw, av) = split(&node.acc);
+            let o = ws.layout.v_offset[node.body];
+            let body = ws.bodies[node.body].rotation.transpose() * aw;
             out.fixed_rows_mut::<3>(o).copy_from(&av);
             out.fixed_rows_mut::<3>(o + 3).copy_from(&body);
         }
