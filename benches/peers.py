@@ -180,11 +180,12 @@ def work_precision(n, scene, repeats):
             print(f"error ≤ {target:g}: reached by {sorted(best_of) or 'neither'} only")
 
 
-def exudyn_pendulum(h, loose, repeats):
-    """Exudyn's ANCF-16 pendulum with its generalized-α at step h, to
-    PENDULUM_TIME; `loose`: the Newton settings of Exudyn's own
-    flexiblePendulumANCF example (modified Newton, tolerances 1e-6, sparse
-    solver), else Exudyn's defaults."""
+def exudyn_pendulum(h, loose, repeats, elements=16, tolerance=None):
+    """Exudyn's ANCF pendulum (`elements` cable elements) with its
+    generalized-α at step h, to PENDULUM_TIME; `loose`: the Newton settings
+    of Exudyn's own flexiblePendulumANCF example (modified Newton,
+    tolerances 1e-6, sparse solver), else Exudyn's defaults, or full Newton
+    to `tolerance` (sparse solver) if given."""
     import exudyn as exu
     from exudyn.beams import GenerateStraightLineANCFCable2D
     from exudyn.itemInterface import Cable2D, SensorNode
@@ -197,7 +198,7 @@ def exudyn_pendulum(h, loose, repeats):
         cable = Cable2D(physicsMassPerLength=rho * area, physicsBendingStiffness=E * inertia,
                         physicsAxialStiffness=E * area, useReducedOrderIntegration=0)
         nodes = GenerateStraightLineANCFCable2D(
-            mbs=mbs, positionOfNode0=[0, 0, 0], positionOfNode1=[1, 0, 0], numberOfElements=16,
+            mbs=mbs, positionOfNode0=[0, 0, 0], positionOfNode1=[1, 0, 0], numberOfElements=elements,
             cableTemplate=cable, massProportionalLoad=[0, -9.81, 0],
             fixedConstraintsNode0=[1, 1, 0, 0])[0]
         tip = mbs.AddSensor(SensorNode(nodeNumber=nodes[-1], storeInternal=True,
@@ -214,12 +215,43 @@ def exudyn_pendulum(h, loose, repeats):
             settings.timeIntegration.newton.relativeTolerance = 1e-6
             settings.timeIntegration.newton.absoluteTolerance = 1e-6
             settings.linearSolverType = exu.LinearSolverType.EigenSparse
+        elif tolerance is not None:
+            settings.timeIntegration.newton.useModifiedNewton = False
+            settings.timeIntegration.newton.relativeTolerance = tolerance
+            settings.timeIntegration.newton.absoluteTolerance = tolerance
+            settings.linearSolverType = exu.LinearSolverType.EigenSparse
         t0 = time.process_time()
         mbs.SolveDynamic(settings, exu.DynamicSolverType.GeneralizedAlpha)
         cost = (time.process_time() - t0) / settings.timeIntegration.numberOfSteps
         x, y, _ = mbs.GetSensorValues(tip)
         return cost, (float(x), float(y))
     return best(once, repeats)
+
+
+def converged_pendulum(pendulum_tip, example_tip):
+    """Each formulation's converged tip at PENDULUM_TIME, and each program's
+    numerical error at the compared settings against its own converged
+    solution: Exudyn's ANCF with 16 and 32 elements, full Newton to 1e-8;
+    flexdyn with 8 and 16 in-plane clamped modes (`plane="xy"`) at h = 1e-5."""
+    ancf = {n: exudyn_pendulum(STEP, False, 1, elements=n, tolerance=1e-8)[1] for n in (16, 32)}
+    urdf = (ROOT / "config" / "robots" / "flexible_pendulum.urdf").read_text()
+    ffrf = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for count in (8, 16):
+            (Path(tmp) / "fp.urdf").write_text(urdf.replace(
+                '<modes count="4"', f'<modes count="{count}" plane="xy"'))
+            scene = Path(tmp) / "fp.yaml"
+            scene.write_text("robot: fp.urdf\ngravity: [0.0, -9.81, 0.0]\n"
+                             "solver: {integrator: rk4, step: 1.0e-5, stabilization: projection}\n")
+            ffrf[count] = flexdyn_tip(flexdyn_run(scene, [], PENDULUM_TIME)[1])
+    dist = lambda a, b: math.hypot(a[0] - b[0], a[1] - b[1])
+    print(f"\nconverged tips at {PENDULUM_TIME:g} s: ANCF 16/32 elements {ancf[16]} / {ancf[32]} "
+          f"(differ by {dist(ancf[16], ancf[32]):.1e} m); flexdyn 8/16 in-plane modes "
+          f"{ffrf[8]} / {ffrf[16]} (differ by {dist(ffrf[8], ffrf[16]):.1e} m); the two "
+          f"formulations differ by {dist(ancf[32], ffrf[16]):.1e} m")
+    print(f"numerical error against its own converged solution: flexdyn 4 modes rk4 h = 1e-4 "
+          f"{dist(pendulum_tip, ffrf[16]):.1e} m; Exudyn ANCF-16 with its example's Newton "
+          f"settings {dist(example_tip, ancf[32]):.1e} m")
 
 
 def flexdyn_tip(summary):
@@ -241,6 +273,8 @@ def main():
     ensure_peers()
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--converged", action="store_true",
+                        help="also the converged pendulum of each formulation (about 7 min)")
     args = parser.parse_args()
     if not FLEXDYN.exists():
         sys.exit(f"{FLEXDYN} missing: run `cargo build --release` first")
@@ -265,8 +299,10 @@ def main():
     cost, s = best(lambda: flexdyn_run(scene, [f"solver.step={STEP}"], PENDULUM_TIME),
                    args.repeats)
     tip = flexdyn_tip(s)
+    example_tip = None
     for loose, label in ((True, "Newton tol 1e-6 (its example)"), (False, "default Newton")):
         ex_cost, ex_tip = exudyn_pendulum(STEP, loose, args.repeats if loose else 1)
+        example_tip = example_tip or ex_tip
         rows.append(("flexible pendulum", f"Exudyn ANCF-16 gen-α, {label}", ex_cost,
                      ex_cost / cost, f"tip at {PENDULUM_TIME:g} s: ({ex_tip[0]:.6f}, {ex_tip[1]:.6f})"))
     rows.append(("flexible pendulum", "flexdyn 4 modes rk4 + projection", cost, 1.0,
@@ -276,6 +312,8 @@ def main():
         print(f"{scene:20} {prog:34} {c * 1e6:9.2f} {ratio:7.2f}  {note}")
     print("ratio: for the chains, MuJoCo's cost / this row's (1 = parity); for the "
           "pendulum, this row's cost / flexdyn's (Exudyn rows: how many times flexdyn is faster)")
+    if args.converged:
+        converged_pendulum(tip, example_tip)
 
 
 if __name__ == "__main__":
