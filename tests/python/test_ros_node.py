@@ -61,7 +61,14 @@ def test_topics_at_configured_rates(peer):
         assert rate == pytest.approx(100.0 * rtf, rel=0.05), (t, rate)
     stamps = [s.clock.to_sec() for _, s in got["/clock"]]
     steps = [b - a for a, b in zip(stamps, stamps[1:])]
-    assert all(abs(d - 0.01) < 1e-6 for d in steps), steps[:10]
+    # /clock is reliable with keep-last 1 (rclcpp's clock QoS keeps one too):
+    # only the latest time is guaranteed, so a loaded machine may replace a
+    # sample before it is delivered (one CI run received 199 of 201 while the
+    # other topics got all 201). Every step must still be a whole number of
+    # 10 ms periods, and at most 2 % of the periods may be skipped.
+    periods = [round(d / 0.01) for d in steps]
+    assert all(k >= 1 and abs(d - 0.01 * k) < 1e-6 for d, k in zip(steps, periods)), steps[:10]
+    assert sum(periods) - len(periods) <= 0.02 * sum(periods), periods
     status = got["status"][-1][1]
     assert status.integrator == "rk4" and status.state == "running"
     print(f"measured real-time factor {status.realtime_factor:.3f}, "
