@@ -42,7 +42,9 @@ def test_topics_at_configured_rates(peer):
     rtf = 0.5
     topics = ["joint_states", "deformations", "constraint_residuals", "status", "/clock"]
     for t in topics:
-        peer.reader(t)
+        # Deeper than the node's keep-last 1 on /clock: this reader polls
+        # from Python, which a loaded machine can delay past one period.
+        peer.reader(t, depth=100)
     node = start(str(SCENES / "flexible_pendulum.yaml"), "--duration", "0",
                  "--set", f"ros.realtime_factor={rtf}")
     try:
@@ -62,10 +64,11 @@ def test_topics_at_configured_rates(peer):
     stamps = [s.clock.to_sec() for _, s in got["/clock"]]
     steps = [b - a for a, b in zip(stamps, stamps[1:])]
     # /clock is reliable with keep-last 1 (rclcpp's clock QoS keeps one too):
-    # only the latest time is guaranteed, so a loaded machine may replace a
-    # sample before it is delivered (one CI run received 199 of 201 while the
-    # other topics got all 201). Every step must still be a whole number of
-    # 10 ms periods, and at most 2 % of the periods may be skipped.
+    # only the latest time is guaranteed. Two CI runs whose reader kept one
+    # sample received 199 of 201 while the other topics got all 201; the
+    # reader now keeps 100, and the writer may still replace a sample that
+    # is not yet acknowledged. Every step must be a whole number of 10 ms
+    # periods, and at most 2 % of the periods may be skipped.
     periods = [round(d / 0.01) for d in steps]
     assert all(k >= 1 and abs(d - 0.01 * k) < 1e-6 for d, k in zip(steps, periods)), steps[:10]
     assert sum(periods) - len(periods) <= 0.02 * sum(periods), periods
