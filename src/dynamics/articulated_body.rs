@@ -201,27 +201,31 @@ impl ArticulatedTree {
             node.r = r;
             let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[node.joint][2]);
             let zero = Vector3::zeros();
-            let (s, c) = match joint.kind {
-                JointKind::Revolute | JointKind::Continuous => {
+            node.s = match joint.kind {
+                JointKind::Revolute | JointKind::Continuous => stack(&z, &z.cross(&d_b)),
+                JointKind::Prismatic => stack(&zero, &z),
+                JointKind::Fixed | JointKind::Spherical => Vector6::zeros(),
+            };
+            // The velocity-product terms c; the momenta carry none.
+            node.c = match (load, joint.kind) {
+                (Load::Momenta, _) => Vector6::zeros(),
+                (Load::Forces, JointKind::Revolute | JointKind::Continuous) => {
                     let rate = z.dot(&(w_b - w_p));
                     let wz = w_p.cross(&z) * rate;
                     let lin =
                         wz.cross(&d_b) + w_p.cross(&w_p.cross(&d_p)) + w_b.cross(&w_b.cross(&d_b));
-                    (stack(&z, &z.cross(&d_b)), stack(&wz, &lin))
+                    stack(&wz, &lin)
                 }
-                JointKind::Prismatic => {
+                (Load::Forces, JointKind::Prismatic) => {
                     let rate = z.dot(&(bk.rdot_world - v_p - w_p.cross(&r)));
-                    let lin = w_p.cross(&w_p.cross(&r)) + 2.0 * rate * w_p.cross(&z);
-                    (stack(&zero, &z), stack(&zero, &lin))
+                    stack(
+                        &zero,
+                        &(w_p.cross(&w_p.cross(&r)) + 2.0 * rate * w_p.cross(&z)),
+                    )
                 }
-                JointKind::Fixed | JointKind::Spherical => {
-                    (Vector6::zeros(), stack(&zero, &w_p.cross(&w_p.cross(&r))))
+                (Load::Forces, JointKind::Fixed | JointKind::Spherical) => {
+                    stack(&zero, &w_p.cross(&w_p.cross(&r)))
                 }
-            };
-            node.s = s;
-            node.c = match load {
-                Load::Forces => c,
-                Load::Momenta => Vector6::zeros(),
             };
         }
     }
