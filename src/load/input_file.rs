@@ -16,11 +16,33 @@ pub const MAX_ROBOT_BYTES: u64 = 32 << 20;
 /// Paths longer than this many bytes are shortened in messages.
 const MAX_SHOWN_PATH: usize = 200;
 
+/// Why an input file could not be read; shown as "cannot read: REASON".
+#[derive(Debug, thiserror::Error)]
+#[error("cannot read: {0}")]
+pub struct ReadError(pub ReadFailure);
+
+/// The reason of a [`ReadError`].
+#[derive(Debug, thiserror::Error)]
+pub enum ReadFailure {
+    #[error("{0}")]
+    Io(#[from] std::io::Error),
+    #[error("{0}, not a regular file")]
+    NotRegular(&'static str),
+    #[error("the file has {size} bytes or more, more than the limit of {limit} bytes")]
+    TooLarge { size: u64, limit: u64 },
+    #[error("not UTF-8 text ({0})")]
+    NotUtf8(#[from] std::string::FromUtf8Error),
+}
+
 /// The text of the regular file `path`, at most `limit` bytes of UTF-8; the
-/// error text says what is wrong (the caller names the file or the key).
-pub fn read_bounded(path: &Path, limit: u64) -> Result<String, String> {
+/// error says what is wrong (the caller names the file or the key).
+pub fn read_bounded(path: &Path, limit: u64) -> Result<String, ReadError> {
+    read(path, limit).map_err(ReadError)
+}
+
+fn read(path: &Path, limit: u64) -> Result<String, ReadFailure> {
     // stat before open: opening a FIFO would block until a writer comes.
-    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    let meta = std::fs::metadata(path)?;
     let kind = meta.file_type();
     let not_regular = if kind.is_dir() {
         Some("a directory")
@@ -38,25 +60,25 @@ pub fn read_bounded(path: &Path, limit: u64) -> Result<String, String> {
         None
     };
     if let Some(what) = not_regular {
-        return Err(format!("cannot read: {what}, not a regular file"));
+        return Err(ReadFailure::NotRegular(what));
     }
     if meta.len() > limit {
-        return Err(too_large(meta.len(), limit));
+        return Err(ReadFailure::TooLarge {
+            size: meta.len(),
+            limit,
+        });
     }
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot read: {e}"))?;
+    let file = std::fs::File::open(path)?;
     // The file may have grown since the stat: read one byte past the limit.
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("cannot read: {e}"))?;
+    file.take(limit + 1).read_to_end(&mut bytes)?;
     if bytes.len() as u64 > limit {
-        return Err(too_large(bytes.len() as u64, limit));
+        return Err(ReadFailure::TooLarge {
+            size: bytes.len() as u64,
+            limit,
+        });
     }
-    String::from_utf8(bytes).map_err(|e| format!("cannot read: not UTF-8 text ({e})"))
-}
-
-fn too_large(size: u64, limit: u64) -> String {
-    format!("cannot read: the file has {size} bytes or more, more than the limit of {limit} bytes")
+    Ok(String::from_utf8(bytes)?)
 }
 
 /// `path` for a message: as written when short, else its start and end
@@ -96,9 +118,13 @@ mod tests {
 
     #[test]
     fn devices_directories_and_fifos_are_refused_without_reading() {
-        let e = read_bounded(Path::new("/dev/zero"), MAX_ROBOT_BYTES).unwrap_err();
+        let e = read_bounded(Path::new("/dev/zero"), MAX_ROBOT_BYTES)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("a character device, not a regular file"), "{e}");
-        let e = read_bounded(Path::new("/"), MAX_ROBOT_BYTES).unwrap_err();
+        let e = read_bounded(Path::new("/"), MAX_ROBOT_BYTES)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("a directory"), "{e}");
     }
 
@@ -108,7 +134,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("big.urdf");
         std::fs::write(&path, vec![b' '; 101]).unwrap();
-        let e = read_bounded(&path, 100).unwrap_err();
+        let e = read_bounded(&path, 100).unwrap_err().to_string();
         assert!(
             e.contains("101 bytes") && e.contains("limit of 100 bytes"),
             "{e}"

@@ -53,7 +53,8 @@ impl Attacher<'_> {
 /// The beam node of `flex` nearest to `point` (link frame), within the
 /// on-beam tolerance (stations closer than that were merged into one node).
 fn node_at(urdf: &Path, at: &str, flex: &FlexibleBody, point: &Vector3<f64>) -> Result<usize> {
-    let station = station_of(&flex.beam, point).map_err(|m| Error::input(urdf, at, m))?;
+    let station =
+        station_of(&flex.beam, point).map_err(|m| Error::input(urdf, at, m.to_string()))?;
     let tolerance = ON_BEAM_TOLERANCE * flex.beam.length;
     flex.node_stations
         .iter()

@@ -21,7 +21,7 @@ mod stations;
 mod tree;
 mod xml;
 
-pub use input_file::{read_bounded, MAX_ROBOT_BYTES, MAX_SCENE_BYTES};
+pub use input_file::{read_bounded, ReadError, MAX_ROBOT_BYTES, MAX_SCENE_BYTES};
 pub use model_builder::FlexibleLink;
 
 use std::path::{Path, PathBuf};
@@ -62,7 +62,7 @@ pub struct Loaded {
 /// A scene if `path` ends in .yaml/.yml, a URDF alone if .urdf/.xml;
 /// `overrides` are `--set KEY=VALUE` items (docs/interface.md §1).
 pub fn load_file(path: &Path, overrides: &[String]) -> Result<Loaded> {
-    let path = &package_uri::resolve(path).map_err(Error::Usage)?;
+    let path = &package_uri::resolve(path).map_err(|e| Error::Usage(e.to_string()))?;
     let extension = path
         .extension()
         .and_then(|e| e.to_str())
@@ -82,7 +82,8 @@ pub fn load_file(path: &Path, overrides: &[String]) -> Result<Loaded> {
 pub fn load_scene(path: &Path, overrides: &[String]) -> Result<Loaded> {
     let scene_text = read_text(path, MAX_SCENE_BYTES)?;
     let mut scene = Scene::parse(path, &scene_text, overrides)?;
-    scene.robot = package_uri::resolve(&scene.robot).map_err(|e| Error::input(path, "robot", e))?;
+    scene.robot = package_uri::resolve(&scene.robot)
+        .map_err(|e| Error::input(path, "robot", e.to_string()))?;
     scene.resolve_paths(path.parent().unwrap_or(Path::new("")));
     let urdf_path = scene.robot.clone();
     let urdf_text = read_robot(path, &urdf_path)?;
@@ -119,8 +120,8 @@ pub fn embedded_default(overrides: &[String]) -> Result<Loaded> {
     let scene_path = Path::new(DEFAULT_SCENE_NAME);
     let as_written = Scene::parse(scene_path, DEFAULT_SCENE_TEXT, &[])?;
     let mut scene = Scene::parse(scene_path, DEFAULT_SCENE_TEXT, overrides)?;
-    scene.robot =
-        package_uri::resolve(&scene.robot).map_err(|e| Error::input(scene_path, "robot", e))?;
+    scene.robot = package_uri::resolve(&scene.robot)
+        .map_err(|e| Error::input(scene_path, "robot", e.to_string()))?;
     let (urdf_path, urdf_text) = if scene.robot == as_written.robot {
         (
             PathBuf::from(DEFAULT_ROBOT_NAME),
@@ -144,13 +145,12 @@ pub fn embedded_default(overrides: &[String]) -> Result<Loaded> {
 /// path is shortened in the message.
 fn read_text(path: &Path, limit: u64) -> Result<String> {
     input_file::read_bounded(path, limit)
-        .map_err(|e| Error::input(Path::new(&input_file::shown(path)), "", e))
+        .map_err(|e| Error::input(Path::new(&input_file::shown(path)), "", e.to_string()))
 }
 
 /// The robot file `urdf` that the scene `scene_file` names in `robot`.
 fn read_robot(scene_file: &Path, urdf: &Path) -> Result<String> {
-    input_file::read_bounded(urdf, MAX_ROBOT_BYTES).map_err(|e| {
-        let e = e.strip_prefix("cannot read: ").unwrap_or(&e);
+    input_file::read_bounded(urdf, MAX_ROBOT_BYTES).map_err(|ReadError(e)| {
         Error::input(
             scene_file,
             "robot",

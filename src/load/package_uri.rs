@@ -10,16 +10,33 @@
 
 use std::path::{Path, PathBuf};
 
+/// Why a package path does not resolve.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PackageUriError {
+    #[error("{text}: expected a package name after the prefix")]
+    NoPackageName { text: String },
+    #[error(
+        "{text}: package `{package}` not found ({searched}; source the workspace's \
+         install/setup.bash)"
+    )]
+    NotInstalled {
+        text: String,
+        package: String,
+        /// What was searched: the prefixes, or that none are set.
+        searched: String,
+    },
+}
+
 /// `path` with a package prefix replaced by the package's share directory
 /// found through the `AMENT_PREFIX_PATH` environment variable; an error
-/// text when the path names a package that is not installed there.
-pub fn resolve(path: &Path) -> Result<PathBuf, String> {
+/// when the path names a package that is not installed there.
+pub fn resolve(path: &Path) -> Result<PathBuf, PackageUriError> {
     let prefixes = std::env::var("AMENT_PREFIX_PATH").unwrap_or_default();
     resolve_with(path, &prefixes)
 }
 
 /// [`resolve`] against the colon-separated install prefixes `prefixes`.
-pub fn resolve_with(path: &Path, prefixes: &str) -> Result<PathBuf, String> {
+pub fn resolve_with(path: &Path, prefixes: &str) -> Result<PathBuf, PackageUriError> {
     let Some(text) = path.to_str() else {
         return Ok(path.to_path_buf());
     };
@@ -27,7 +44,7 @@ pub fn resolve_with(path: &Path, prefixes: &str) -> Result<PathBuf, String> {
         return Ok(path.to_path_buf());
     };
     if package.is_empty() || package.contains(['/', '\\']) || package == "." || package == ".." {
-        return Err(format!("{text}: expected a package name after the prefix"));
+        return Err(PackageUriError::NoPackageName { text: text.into() });
     }
     let share = share_directory(package, prefixes).ok_or_else(|| {
         let searched = if prefixes.is_empty() {
@@ -35,10 +52,11 @@ pub fn resolve_with(path: &Path, prefixes: &str) -> Result<PathBuf, String> {
         } else {
             format!("not in the ament index of AMENT_PREFIX_PATH={prefixes}")
         };
-        format!(
-            "{text}: package `{package}` not found ({searched}; source the workspace's \
-             install/setup.bash)"
-        )
+        PackageUriError::NotInstalled {
+            text: text.into(),
+            package: package.into(),
+            searched,
+        }
     })?;
     Ok(if rest.is_empty() {
         share
@@ -140,12 +158,18 @@ mod tests {
     fn a_missing_package_is_an_error_naming_it_and_the_search_path() {
         let other = prefix_with("missing", "other");
         let prefixes = other.display().to_string();
-        let e = resolve_with(Path::new("package://flexdyn/x.yaml"), &prefixes).unwrap_err();
+        let e = resolve_with(Path::new("package://flexdyn/x.yaml"), &prefixes)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("package `flexdyn` not found"), "{e}");
         assert!(e.contains(&prefixes), "{e}");
-        let e = resolve_with(Path::new("package://flexdyn/x.yaml"), "").unwrap_err();
+        let e = resolve_with(Path::new("package://flexdyn/x.yaml"), "")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("AMENT_PREFIX_PATH is not set"), "{e}");
-        let e = resolve_with(Path::new("package:///x.yaml"), &prefixes).unwrap_err();
+        let e = resolve_with(Path::new("package:///x.yaml"), &prefixes)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("expected a package name"), "{e}");
         std::fs::remove_dir_all(other).unwrap();
     }

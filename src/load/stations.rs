@@ -11,28 +11,39 @@ use super::xml::describe;
 use crate::error::{Error, Result};
 use crate::model::BeamSpec;
 
+/// Why a point of a flexible link is not a station of its beam.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StationError {
+    #[error("{at} is {off_axis:.6} m off the beam centre line (a joint on a flexible link must sit on its beam)")]
+    OffAxis { at: String, off_axis: f64 },
+    #[error("{at} lies outside the beam: station {station} m not in [0, {length}]")]
+    Outside {
+        at: String,
+        station: f64,
+        length: f64,
+    },
+}
+
 /// Relative tolerance (× beam length) for a point to count as on the beam.
 pub const ON_BEAM_TOLERANCE: f64 = 1e-6;
 
 /// The distance along the beam of `point` (link frame), if it lies on the
-/// beam centre line within 1e-6·L and between its ends; else a message
-/// saying how far off it is.
-pub fn station_of(beam: &BeamSpec, point: &Vector3<f64>) -> std::result::Result<f64, String> {
+/// beam centre line within 1e-6·L and between its ends; else how far off it is.
+pub fn station_of(beam: &BeamSpec, point: &Vector3<f64>) -> std::result::Result<f64, StationError> {
     let direction = beam.axis.beam_to_link().column(0).into_owned();
     let station = point.dot(&direction);
     let tolerance = ON_BEAM_TOLERANCE * beam.length;
     let off_axis = (point - station * direction).norm();
     let at = format!("({}, {}, {})", point.x, point.y, point.z);
     if off_axis > tolerance {
-        return Err(format!(
-            "{at} is {off_axis:.6} m off the beam centre line (a joint on a flexible link must sit on its beam)"
-        ));
+        return Err(StationError::OffAxis { at, off_axis });
     }
     if station < -tolerance || station > beam.length + tolerance {
-        return Err(format!(
-            "{at} lies outside the beam: station {station} m not in [0, {}]",
-            beam.length
-        ));
+        return Err(StationError::Outside {
+            at,
+            station,
+            length: beam.length,
+        });
     }
     Ok(station.clamp(0.0, beam.length))
 }
@@ -163,9 +174,11 @@ mod tests {
     fn point_off_the_axis_or_beyond_the_end_is_rejected() {
         let b = beam(BeamAxis::X);
         let off = station_of(&b, &Vector3::new(1.0, 0.01, 0.0)).unwrap_err();
-        assert!(off.contains("off the beam"), "{off}");
+        assert!(off.to_string().contains("off the beam"), "{off}");
+        assert!(matches!(off, StationError::OffAxis { .. }), "{off}");
         let beyond = station_of(&b, &Vector3::new(2.5, 0.0, 0.0)).unwrap_err();
-        assert!(beyond.contains("outside the beam"), "{beyond}");
+        assert!(beyond.to_string().contains("outside the beam"), "{beyond}");
+        assert!(matches!(beyond, StationError::Outside { .. }), "{beyond}");
         assert!(station_of(&b, &Vector3::new(-0.1, 0.0, 0.0)).is_err());
     }
 

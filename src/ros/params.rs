@@ -29,7 +29,7 @@ pub fn read_params_file(
 ) -> Result<BTreeMap<String, Value>> {
     // A regular file of scene size at most (a FIFO or /dev/zero is refused).
     let text = crate::load::read_bounded(file, crate::load::MAX_SCENE_BYTES)
-        .map_err(|e| Error::input(file, "--params-file", e))?;
+        .map_err(|e| Error::input(file, "--params-file", e.to_string()))?;
     let tree: Value = serde_saphyr::from_str(&text)
         .map_err(|e| Error::input(file, "--params-file", format!("not YAML: {e}")))?;
     let sections = tree
