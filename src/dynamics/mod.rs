@@ -177,7 +177,7 @@ pub fn generalized_forces(model: &Model, t: f64, ws: &mut Workspace) {
 
 /// A generalized force `effort` along a joint's axis: a torque (revolute) or
 /// a force (prismatic) on the child and its reaction on the parent.
-fn apply_joint_effort(
+pub(crate) fn apply_joint_effort(
     model: &Model,
     ws: &mut Workspace,
     ji: usize,

@@ -30,8 +30,14 @@ pub struct StabilityEstimate {
 
 /// For fixed-step explicit methods: h_max = (h ω)_limit / ω_max, with ω_max
 /// the larger of the jointed system's highest natural frequency at the start
-/// (`system_omega`, `dynamics::frequency`) and every link's own highest mode.
-/// `None` when the model has no modes or the method controls its own step.
+/// (`system_omega`, `dynamics::frequency`: joint servos' stiffness and
+/// damping included) and every link's own highest mode. `None` when the
+/// model has neither modes nor servos, or the method controls its own step.
+///
+/// The limit is the one along the imaginary axis (undamped modes). A
+/// critically damped or overdamped servo has a real root instead, where
+/// rk4's region ends at 2.785 (Hairer & Wanner, Solving ODEs II, §IV.2),
+/// 1.5 % inside 2√2: steps in that sliver are not warned about.
 pub fn stability_estimate(
     model: &Model,
     method: Method,
@@ -47,33 +53,42 @@ pub fn stability_estimate(
             }
         }
     }
-    let (w_link, link, mode) = stiffest?;
     let limit = method.stability_limit()?;
-    let w = system_omega.map_or(w_link, |ws| ws.max(w_link));
+    let w = match (system_omega, stiffest) {
+        (Some(ws), Some((wl, _, _))) => ws.max(wl),
+        (Some(ws), None) => ws,
+        (None, Some((wl, _, _))) => wl,
+        (None, None) => return None,
+    };
     let max_step = limit / w;
     let hz = |w: f64| w / (2.0 * std::f64::consts::PI);
     let system = system_omega.map_or(String::new(), |ws| {
         format!(
-            "highest natural frequency of the jointed system at the start {:.1} Hz; ",
+            "highest natural frequency of the jointed system at the start {:.1} Hz",
             hz(ws)
         )
     });
+    let detail = match stiffest {
+        Some((w_link, link, mode)) => {
+            let sep = if system.is_empty() { "" } else { "; " };
+            format!(
+                "{system}{sep}highest link mode: link '{link}' mode {mode}, {:.1} Hz",
+                hz(w_link)
+            )
+        }
+        None => format!("{system}, from the joint servos' gains"),
+    };
     Some(StabilityEstimate {
         max_step,
         exceeded: step > max_step,
         message: format!(
             "step {:.3e} s is {} the explicit stability limit ≈ {:.3}/ω_max = {:.3e} s of {} \
-             ({}highest link mode: link '{}' mode {}, {:.1} Hz); \
-             use a smaller step or an implicit integrator",
+             ({detail}); use a smaller step or an implicit integrator",
             step,
             if step > max_step { "above" } else { "below" },
             limit,
             max_step,
             method.as_str(),
-            system,
-            link,
-            mode,
-            hz(w_link)
         ),
     })
 }

@@ -228,3 +228,50 @@ fn a_stale_command_zeroed_leaves_the_joint_coasting() {
     let expected = theta_s + rate_s * (t - ts);
     assert!((theta - expected).abs() < 1e-8, "θ = {theta} vs {expected}");
 }
+
+/// The step-size advisor counts the servo (`dynamics::frequency`,
+/// `sim::divergence::stability_estimate`): a critically damped servo with
+/// ω_n = 60 rad/s on the rigid pendulum (no modes at all) is a double real
+/// root s = −ω_n of I s² + k_d s + k_p, I = m L²/3 from the URDF, so the
+/// estimate is ω_n itself. rk4 at h = 2.9/ω_n is warned about, at
+/// 2.7/ω_n not; and the warning is right: rk4's amplification
+/// R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 is 1.187 at z = −2.9 (the servo
+/// error grows) and 0.879 at z = −2.7 (it decays). A 1 mrad step keeps the
+/// loop linear through the discrete transient (at most ≈ 11 e₀ at 2.7 by
+/// the same recursion; the URDF effort limit binds at k_p e = 1000 N·m,
+/// e ≈ 0.83 rad).
+#[test]
+fn a_stiff_servo_past_the_rk4_limit_gets_the_step_warning() {
+    let w = 60.0_f64;
+    let (kp, kd) = (INERTIA * w * w, 2.0 * INERTIA * w);
+    let e0 = 1e-3;
+    let servo = |hw: f64| {
+        vec![
+            "gravity=[0.0, 0.0, -9.81]".to_string(),
+            format!("drives.pivot={{command: {{mode: position, kp: {kp:?}, kd: {kd:?}}}}}"),
+            format!("solver.step={:?}", hw / w),
+        ]
+    };
+    for (hw, warned) in [(2.9, true), (2.7, false)] {
+        let mut sim = simulation(&command_pendulum(), &servo(hw));
+        let omega = sim.highest_frequency().expect("the servo has a frequency");
+        assert!((omega - w).abs() < 1e-6 * w, "ω_max = {omega} vs {w}");
+        let e = sim.stability_estimate().expect("rk4 has a limit");
+        assert_eq!(e.exceeded, warned, "{}", e.message);
+        assert!(e.message.contains("joint servos"), "{}", e.message);
+        // Steps 100 to 200: the linear recursion gives |e| ≈ n·0.879ⁿ e₀
+        // < 1e-6 e₀ when stable; unstable, the error has left e₀ far behind.
+        let mut controls = Controls::new(&sim.model);
+        controls.position[0] = e0;
+        controls.servo[0] = true;
+        let mut late: f64 = 0.0;
+        for n in 0..200 {
+            sim.step(&controls).unwrap();
+            if n >= 100 {
+                let theta = sim.observe(&controls).unwrap().joints[0].position;
+                late = late.max((e0 - theta).abs());
+            }
+        }
+        assert_eq!(late > e0, warned, "late error {late:e} at h ω = {hw}");
+    }
+}
