@@ -305,12 +305,26 @@ class Peer:
 
     def send_efforts(self, efforts: dict[str, float]) -> None:
         """Publish one joint_commands message (name + effort)."""
+        names = list(efforts)
+        self.send_commands(names, effort=[float(efforts[n]) for n in names])
+
+    def send_commands(self, names: list[str], position: Optional[list[float]] = None,
+                      velocity: Optional[list[float]] = None, effort: Optional[list[float]] = None,
+                      stamp: float = 0.0) -> None:
+        """Publish one joint_commands message with the fields given (absent
+        ones empty), as topic_based_ros2_control's TopicBasedSystem::write
+        does: every joint by name, one array per command interface, the
+        header stamped `stamp` s."""
         topic = "joint_commands"
         if topic not in self._writers:
             tp = Topic(self.dp, self._dds_name(topic), JointState, qos=_qos(topic))
             self._writers[topic] = DataWriter(self.dp, tp, qos=_qos(topic))
-        names = list(efforts)
-        self._writers[topic].write(JointState(name=names, effort=[float(efforts[n]) for n in names]))
+        sec = int(stamp // 1)
+        header = Header(stamp=Time(sec=sec, nanosec=int(round((stamp - sec) * 1e9))))
+        self._writers[topic].write(JointState(header=header, name=list(names),
+                                              position=list(position or []),
+                                              velocity=list(velocity or []),
+                                              effort=list(effort or [])))
 
     def call(self, service: str, data: Optional[bool] = None, timeout: float = 10.0):
         """Call the node's `pause` (data = True/False), `step` or `reset`

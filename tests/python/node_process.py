@@ -13,7 +13,9 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-BIN = REPO / "target" / "debug" / "flexdyn"
+# The binary the DDS tests start: FLEXDYN_BIN (e.g. target/release/flexdyn,
+# already built) or the dev build.
+BIN = Path(os.environ.get("FLEXDYN_BIN", REPO / "target" / "debug" / "flexdyn"))
 SCENES = REPO / "config" / "scenes"
 # The nodes' working directory: a scene's relative `record.mcap` lands here.
 WORK = Path(tempfile.mkdtemp(prefix="flexdyn-node-"))
