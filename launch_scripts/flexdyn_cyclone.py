@@ -334,20 +334,27 @@ class Peer:
         return self.request(service, SetBool_Request, SetBool_Response, timeout, data=data)
 
     def request(self, service: str, req_t: type, resp_t: type, timeout: float = 10.0, **fields):
-        """Call the node's service `service` with a `req_t` request of
-        `fields` (IDL types in the Cyclone mapping: client_guid and
-        sequence_number first); the `resp_t` response, or None after `timeout` s."""
+        """`call_service` with a `req_t` request of `fields`."""
+        return self.call_service(service, req_t(**fields), resp_t, timeout)
+
+    def call_service(self, name: str, request, response_type: type, timeout: float = 10.0):
+        """Call the node's service `name` (relative to `~/`) with `request`,
+        an IDL request in the Cyclone mapping (client_guid and
+        sequence_number first, filled in here); the `response_type` reply
+        to it, or None after `timeout` s."""
         ns = f"/{self.namespace}" if self.namespace else ""
-        base = f"{ns}/{self.node_name}/{service}"
+        base = f"{ns}/{self.node_name}/{name}"
         key = f"srv:{base}"
         if key not in self._writers:
             q = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.History.KeepLast(10))
-            self._writers[key] = DataWriter(self.dp, Topic(self.dp, f"rq{base}Request", req_t, qos=q), qos=q)
-            self._readers[key] = DataReader(self.dp, Topic(self.dp, f"rr{base}Reply", resp_t, qos=q), qos=q)
+            tp = Topic(self.dp, f"rq{base}Request", type(request), qos=q)
+            self._writers[key] = DataWriter(self.dp, tp, qos=q)
+            tp = Topic(self.dp, f"rr{base}Reply", response_type, qos=q)
+            self._readers[key] = DataReader(self.dp, tp, qos=q)
             time.sleep(1.0)  # let the endpoints match before the first request
         self._seq += 1
-        req = req_t(client_guid=self._guid, sequence_number=self._seq, **fields)
-        self._writers[key].write(req)
+        request.client_guid, request.sequence_number = self._guid, self._seq
+        self._writers[key].write(request)
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             for r in self._readers[key].take(N=100):

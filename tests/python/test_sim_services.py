@@ -3,7 +3,8 @@ docs/interface.md §4 "Simulator services") against a Cyclone DDS peer.
 
 Runs inside the private network namespace (launch_scripts/netns.sh); the
 request and response types are written here in the Cyclone request mapping
-(client_guid and sequence_number first), with the standard type names.
+(client_guid and sequence_number first, filled in by Peer.call_service),
+with the standard type names.
 """
 
 import sys
@@ -120,20 +121,21 @@ class StepSimulation_Response(IdlStruct, typename=_t("StepSimulation_Response", 
 
 
 def set_state(peer: Peer, state: int):
-    return peer.request("set_simulation_state", SetSimulationState_Request,
-                        SetSimulationState_Response, state=SimulationState(state=state))
+    return peer.call_service("set_simulation_state",
+                             SetSimulationState_Request(state=SimulationState(state=state)),
+                             SetSimulationState_Response)
 
 
 def get_state(peer: Peer) -> int:
-    r = peer.request("get_simulation_state", GetSimulationState_Request,
-                     GetSimulationState_Response)
+    r = peer.call_service("get_simulation_state", GetSimulationState_Request(),
+                          GetSimulationState_Response)
     assert r is not None and r.result.result == OK
     return r.state.state
 
 
 def step(peer: Peer, steps: int):
-    return peer.request("step_simulation", StepSimulation_Request, StepSimulation_Response,
-                        timeout=30.0, steps=steps)
+    return peer.call_service("step_simulation", StepSimulation_Request(steps=steps),
+                             StepSimulation_Response, timeout=30.0)
 
 
 def test_step_simulation_takes_exactly_the_steps_asked():
@@ -141,8 +143,8 @@ def test_step_simulation_takes_exactly_the_steps_asked():
     node = start(str(SCENES / "command_pendulum.yaml"))
     try:
         assert peer.wait_for("status", 20) is not None
-        f = peer.request("get_simulator_features", GetSimulatorFeatures_Request,
-                         GetSimulatorFeatures_Response)
+        f = peer.call_service("get_simulator_features", GetSimulatorFeatures_Request(),
+                              GetSimulatorFeatures_Response)
         assert f is not None and {20, 24, 25, 26, 31, 32} <= set(f.features.features)
         assert get_state(peer) == PLAYING
         # Playing: stepping is refused (RESULT_OPERATION_FAILED).
@@ -184,11 +186,11 @@ def test_reset_then_run_reproduces_the_first_run_bit_for_bit():
     try:
         assert peer.wait_for("joint_states", 20) is not None
         first = peer.collect(["joint_states"], 1.0)["joint_states"]
-        r = peer.request("reset_simulation", ResetSimulation_Request, ResetSimulation_Response,
-                         scope=0)
+        r = peer.call_service("reset_simulation", ResetSimulation_Request(scope=0),
+                              ResetSimulation_Response)
         assert r is not None and r.result.result == OK, r
-        bad = peer.request("reset_simulation", ResetSimulation_Request,
-                           ResetSimulation_Response, scope=1)
+        bad = peer.call_service("reset_simulation", ResetSimulation_Request(scope=1),
+                                ResetSimulation_Response)
         assert bad is not None and bad.result.result == 0  # time alone: unsupported
         again = peer.collect(["joint_states"], 1.5)["joint_states"]
     finally:
