@@ -275,3 +275,64 @@ fn a_stiff_servo_past_the_rk4_limit_gets_the_step_warning() {
         assert_eq!(late > e0, warned, "late error {late:e} at h ω = {hw}");
     }
 }
+
+/// On a flexible link the servo's damper sees far less than the rigid
+/// inertia: with the strip's one clamped mode φ₁ free, the rigid rotation θ
+/// and the modal coordinate p have the mass matrix ∫ρA [x, φ₁]ᵀ[x, φ₁] dx
+/// (the velocity of station x is θ̇ x + ṗ φ₁(x)), so the joint sees the
+/// Schur complement I_eff = I − c²/m, I = ρA L³/3, c = ∫ρA x φ₁, m = ∫ρA φ₁²
+/// (2.93 % of I, from the Euler–Bernoulli cantilever mode
+/// φ₁ = cosh βx − cos βx − σ(sinh βx − sin βx), βL = 1.8751). A velocity
+/// servo (k_p = 0) has the real root s = −k_d / I_eff: the estimate must be
+/// that, to 1 % (the 12-element modes against the continuous one, and the
+/// section's rotary inertia ρ I_z L = 2.8e-6 kg m², 0.2 % of I_eff).
+#[test]
+fn a_servo_damper_on_a_flexible_link_sees_the_inertia_the_mode_leaves() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/servo_strip.yaml");
+    let kd = 309.0;
+    let sim = simulation(
+        &scene,
+        &[format!(
+            "drives.hub={{command: {{mode: velocity, kd: {kd:?}}}}}"
+        )],
+    );
+    let (rho_a, l) = (7850.0 * 0.0075 * 0.02, 0.5_f64);
+    let beta = 1.875104068711961 / l;
+    let sigma = ((beta * l).sinh() - (beta * l).sin()) / ((beta * l).cosh() + (beta * l).cos());
+    let phi = |x: f64| {
+        (beta * x).cosh() - (beta * x).cos() - sigma * ((beta * x).sinh() - (beta * x).sin())
+    };
+    // Simpson's rule on 2000 intervals.
+    let n = 2000;
+    let simpson = |f: &dyn Fn(f64) -> f64| {
+        let h = l / n as f64;
+        let s: f64 = (0..=n)
+            .map(|i| {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                w * f(i as f64 * h)
+            })
+            .sum();
+        s * h / 3.0
+    };
+    let c = rho_a * simpson(&|x| x * phi(x));
+    let m = rho_a * simpson(&|x| phi(x) * phi(x));
+    let inertia = rho_a * l.powi(3) / 3.0;
+    let i_eff = inertia - c * c / m;
+    assert!(
+        (i_eff / inertia - 0.0293).abs() < 5e-4,
+        "{}",
+        i_eff / inertia
+    );
+    let omega = sim.highest_frequency().expect("a servo");
+    let expected = kd / i_eff;
+    assert!(
+        (omega - expected).abs() < 0.01 * expected,
+        "ω_max = {omega:.6e} 1/s, k_d / I_eff = {expected:.6e} 1/s"
+    );
+}
