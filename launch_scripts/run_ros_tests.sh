@@ -10,8 +10,9 @@ cargo build --bin flexdyn
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -c 'import cyclonedds, pytest, mcap_ros2' 2>/dev/null \
+.venv/bin/python -c 'import cyclonedds, pytest, mcap_ros2, numpy, ruamel.yaml' 2>/dev/null \
   || .venv/bin/pip install --quiet -r tests/python/requirements.txt
 exec bash launch_scripts/netns.sh .venv/bin/python -m pytest tests/python/test_ros_node.py \
   tests/python/test_fastdds_interop.py tests/python/test_large_samples.py tests/python/test_launch_file.py \
-  tests/python/test_ros_params.py tests/python/test_play.py tests/python/test_sim_services.py "$@"
+  tests/python/test_ros_params.py tests/python/test_play.py tests/python/test_sim_services.py \
+  tests/python/test_servo_flexible.py tests/python/test_ros2_control_config.py "$@"
