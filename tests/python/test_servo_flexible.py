@@ -152,9 +152,11 @@ def test_min_jerk_move_tracks_and_rings_at_the_cantilever_frequency(tmp_path):
     d f / f = -2 EI / (kp L) = -1.2e-3 here. The damped frequency is lower
     by 1 - sqrt(1 - zeta^2) = 5e-5. Both are inside the 1 %; the test takes
     f1 with the servo shift as the reference and asserts 1 %.
-    Resolution: upward zero crossings over 3.5 s (~ 88 periods), a linear
-    fit of their times, at 1 kHz recording with linear interpolation, far
-    finer than 1 %.
+    Resolution: a plain FFT of the 4 s window resolves 0.25 Hz, 1 % of f1,
+    not enough; instead the upward zero crossings (~ 100 periods), each
+    placed by linear interpolation between 1 kHz samples (error
+    ~ (omega dt)^2 / 8 of a sample step, ~1e-7 s), and a linear fit of
+    their times: the period to ~1e-6 relative, far finer than 1 %.
 
     Decay. Modal damping -2 zeta omega p' on the clamped mode gives the
     logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) between
@@ -162,7 +164,7 @@ def test_min_jerk_move_tracks_and_rings_at_the_cantilever_frequency(tmp_path):
     dissipates per cycle, pi kd omega theta0^2 with theta0 = M0 / kp,
     over 4 pi times the strain energy: zeta_servo = 2 kd omega EI / (kp^2 L)
     = 1.2e-4, +1.2 % of zeta. The decrement is a fit of log(peak) against
-    time over ~ 88 peaks of a single mode (the strip keeps one). Tolerance
+    time over ~ 100 peaks of a single mode (the strip keeps one). Tolerance
     3 % (the servo's +1.2 % and the fit).
 
     rk4 at h = 1e-5 s (servo_strip.yaml): the servo's damper on the joint
