@@ -154,9 +154,10 @@ def test_min_jerk_move_tracks_and_rings_at_the_cantilever_frequency(tmp_path):
     f1 with the servo shift as the reference and asserts 1 %.
     Resolution: a plain FFT of the 4 s window resolves 0.25 Hz, 1 % of f1,
     not enough; instead the upward zero crossings (~ 100 periods), each
-    placed by linear interpolation between 1 kHz samples (error
-    ~ (omega dt)^2 / 8 of a sample step, ~1e-7 s), and a linear fit of
-    their times: the period to ~1e-6 relative, far finer than 1 %.
+    placed by linear interpolation between 1 kHz samples (a sinusoid has
+    y'' = 0 at its zero crossings, so the error is of third order,
+    < (omega dt)^3 dt / 12 = 3e-7 s, 1e-5 of a period), and a linear fit of
+    their times over 100 periods: far finer than 1 %.
 
     Decay. Modal damping -2 zeta omega p' on the clamped mode gives the
     logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) between
