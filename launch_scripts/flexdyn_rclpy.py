@@ -140,11 +140,20 @@ class Peer:
 
     def send_efforts(self, efforts: dict[str, float]) -> None:
         """Publish one joint_commands message (name + effort)."""
+        names = list(efforts)
+        self.send_commands(names, effort=[float(efforts[n]) for n in names])
+
+    def send_commands(self, names: list[str], position: Optional[list[float]] = None,
+                      velocity: Optional[list[float]] = None,
+                      effort: Optional[list[float]] = None) -> None:
+        """Publish one joint_commands message with the fields given (absent
+        ones empty), as topic_based_ros2_control's TopicBasedSystem does."""
         topic = "joint_commands"
         if topic not in self._publishers:
             self._publishers[topic] = self.node.create_publisher(JointState, topic, _qos(topic))
-        names = list(efforts)
-        self._publishers[topic].publish(JointState(name=names, effort=[float(efforts[n]) for n in names]))
+        self._publishers[topic].publish(JointState(name=list(names), position=list(position or []),
+                                                   velocity=list(velocity or []),
+                                                   effort=list(effort or [])))
 
     def _call(self, srv_type, name: str, request, timeout: float):
         if name not in self._clients:
