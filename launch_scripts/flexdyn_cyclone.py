@@ -305,12 +305,26 @@ class Peer:
 
     def send_efforts(self, efforts: dict[str, float]) -> None:
         """Publish one joint_commands message (name + effort)."""
+        names = list(efforts)
+        self.send_commands(names, effort=[float(efforts[n]) for n in names])
+
+    def send_commands(self, names: list[str], position: Optional[list[float]] = None,
+                      velocity: Optional[list[float]] = None, effort: Optional[list[float]] = None,
+                      stamp: float = 0.0) -> None:
+        """Publish one joint_commands message with the fields given (absent
+        ones empty), as topic_based_ros2_control's TopicBasedSystem::write
+        does: every joint by name, one array per command interface, the
+        header stamped `stamp` s."""
         topic = "joint_commands"
         if topic not in self._writers:
             tp = Topic(self.dp, self._dds_name(topic), JointState, qos=_qos(topic))
             self._writers[topic] = DataWriter(self.dp, tp, qos=_qos(topic))
-        names = list(efforts)
-        self._writers[topic].write(JointState(name=names, effort=[float(efforts[n]) for n in names]))
+        sec = int(stamp // 1)
+        header = Header(stamp=Time(sec=sec, nanosec=int(round((stamp - sec) * 1e9))))
+        self._writers[topic].write(JointState(header=header, name=list(names),
+                                              position=list(position or []),
+                                              velocity=list(velocity or []),
+                                              effort=list(effort or [])))
 
     def call(self, service: str, data: Optional[bool] = None, timeout: float = 10.0):
         """Call the node's `pause` (data = True/False), `step` or `reset`
@@ -320,20 +334,27 @@ class Peer:
         return self.request(service, SetBool_Request, SetBool_Response, timeout, data=data)
 
     def request(self, service: str, req_t: type, resp_t: type, timeout: float = 10.0, **fields):
-        """Call the node's service `service` with a `req_t` request of
-        `fields` (IDL types in the Cyclone mapping: client_guid and
-        sequence_number first); the `resp_t` response, or None after `timeout` s."""
+        """`call_service` with a `req_t` request of `fields`."""
+        return self.call_service(service, req_t(**fields), resp_t, timeout)
+
+    def call_service(self, name: str, request, response_type: type, timeout: float = 10.0):
+        """Call the node's service `name` (relative to `~/`) with `request`,
+        an IDL request in the Cyclone mapping (client_guid and
+        sequence_number first, filled in here); the `response_type` reply
+        to it, or None after `timeout` s."""
         ns = f"/{self.namespace}" if self.namespace else ""
-        base = f"{ns}/{self.node_name}/{service}"
+        base = f"{ns}/{self.node_name}/{name}"
         key = f"srv:{base}"
         if key not in self._writers:
             q = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.History.KeepLast(10))
-            self._writers[key] = DataWriter(self.dp, Topic(self.dp, f"rq{base}Request", req_t, qos=q), qos=q)
-            self._readers[key] = DataReader(self.dp, Topic(self.dp, f"rr{base}Reply", resp_t, qos=q), qos=q)
+            tp = Topic(self.dp, f"rq{base}Request", type(request), qos=q)
+            self._writers[key] = DataWriter(self.dp, tp, qos=q)
+            tp = Topic(self.dp, f"rr{base}Reply", response_type, qos=q)
+            self._readers[key] = DataReader(self.dp, tp, qos=q)
             time.sleep(1.0)  # let the endpoints match before the first request
         self._seq += 1
-        req = req_t(client_guid=self._guid, sequence_number=self._seq, **fields)
-        self._writers[key].write(req)
+        request.client_guid, request.sequence_number = self._guid, self._seq
+        self._writers[key].write(request)
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             for r in self._readers[key].take(N=100):

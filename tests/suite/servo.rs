@@ -228,3 +228,111 @@ fn a_stale_command_zeroed_leaves_the_joint_coasting() {
     let expected = theta_s + rate_s * (t - ts);
     assert!((theta - expected).abs() < 1e-8, "θ = {theta} vs {expected}");
 }
+
+/// The step-size advisor counts the servo (`dynamics::frequency`,
+/// `sim::divergence::stability_estimate`): a critically damped servo with
+/// ω_n = 60 rad/s on the rigid pendulum (no modes at all) is a double real
+/// root s = −ω_n of I s² + k_d s + k_p, I = m L²/3 from the URDF, so the
+/// estimate is ω_n itself. rk4 at h = 2.9/ω_n is warned about, at
+/// 2.7/ω_n not; and the warning is right: rk4's amplification
+/// R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 is 1.187 at z = −2.9 (the servo
+/// error grows) and 0.879 at z = −2.7 (it decays). A 1 mrad step keeps the
+/// loop linear through the discrete transient (at most ≈ 11 e₀ at 2.7 by
+/// the same recursion; the URDF effort limit binds at k_p e = 1000 N·m,
+/// e ≈ 0.83 rad).
+#[test]
+fn a_stiff_servo_past_the_rk4_limit_gets_the_step_warning() {
+    let w = 60.0_f64;
+    let (kp, kd) = (INERTIA * w * w, 2.0 * INERTIA * w);
+    let e0 = 1e-3;
+    let servo = |hw: f64| {
+        vec![
+            "gravity=[0.0, 0.0, -9.81]".to_string(),
+            format!("drives.pivot={{command: {{mode: position, kp: {kp:?}, kd: {kd:?}}}}}"),
+            format!("solver.step={:?}", hw / w),
+        ]
+    };
+    for (hw, warned) in [(2.9, true), (2.7, false)] {
+        let mut sim = simulation(&command_pendulum(), &servo(hw));
+        let omega = sim.highest_frequency().expect("the servo has a frequency");
+        assert!((omega - w).abs() < 1e-6 * w, "ω_max = {omega} vs {w}");
+        let e = sim.stability_estimate().expect("rk4 has a limit");
+        assert_eq!(e.exceeded, warned, "{}", e.message);
+        assert!(e.message.contains("joint servos"), "{}", e.message);
+        // Steps 100 to 200: the linear recursion gives |e| ≈ n·0.879ⁿ e₀
+        // < 1e-6 e₀ when stable; unstable, the error has left e₀ far behind.
+        let mut controls = Controls::new(&sim.model);
+        controls.position[0] = e0;
+        controls.servo[0] = true;
+        let mut late: f64 = 0.0;
+        for n in 0..200 {
+            sim.step(&controls).unwrap();
+            if n >= 100 {
+                let theta = sim.observe(&controls).unwrap().joints[0].position;
+                late = late.max((e0 - theta).abs());
+            }
+        }
+        assert_eq!(late > e0, warned, "late error {late:e} at h ω = {hw}");
+    }
+}
+
+/// On a flexible link the servo's damper sees far less than the rigid
+/// inertia: with the strip's one clamped mode φ₁ free, the rigid rotation θ
+/// and the modal coordinate p have the mass matrix ∫ρA [x, φ₁]ᵀ[x, φ₁] dx
+/// (the velocity of station x is θ̇ x + ṗ φ₁(x)), so the joint sees the
+/// Schur complement I_eff = I − c²/m, I = ρA L³/3, c = ∫ρA x φ₁, m = ∫ρA φ₁²
+/// (2.93 % of I, from the Euler–Bernoulli cantilever mode
+/// φ₁ = cosh βx − cos βx − σ(sinh βx − sin βx), βL = 1.8751). A velocity
+/// servo (k_p = 0) has the real root s = −k_d / I_eff: the estimate must be
+/// that, to 1 % (the 12-element modes against the continuous one, and the
+/// section's rotary inertia ρ I_z L = 2.8e-6 kg m², 0.2 % of I_eff).
+#[test]
+fn a_servo_damper_on_a_flexible_link_sees_the_inertia_the_mode_leaves() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/servo_strip.yaml");
+    let kd = 309.0;
+    let sim = simulation(
+        &scene,
+        &[format!(
+            "drives.hub={{command: {{mode: velocity, kd: {kd:?}}}}}"
+        )],
+    );
+    let (rho_a, l) = (7850.0 * 0.0075 * 0.02, 0.5_f64);
+    let beta = 1.875104068711961 / l;
+    let sigma = ((beta * l).sinh() - (beta * l).sin()) / ((beta * l).cosh() + (beta * l).cos());
+    let phi = |x: f64| {
+        (beta * x).cosh() - (beta * x).cos() - sigma * ((beta * x).sinh() - (beta * x).sin())
+    };
+    // Simpson's rule on 2000 intervals.
+    let n = 2000;
+    let simpson = |f: &dyn Fn(f64) -> f64| {
+        let h = l / n as f64;
+        let s: f64 = (0..=n)
+            .map(|i| {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                w * f(i as f64 * h)
+            })
+            .sum();
+        s * h / 3.0
+    };
+    let c = rho_a * simpson(&|x| x * phi(x));
+    let m = rho_a * simpson(&|x| phi(x) * phi(x));
+    let inertia = rho_a * l.powi(3) / 3.0;
+    let i_eff = inertia - c * c / m;
+    assert!(
+        (i_eff / inertia - 0.0293).abs() < 5e-4,
+        "{}",
+        i_eff / inertia
+    );
+    let omega = sim.highest_frequency().expect("a servo");
+    let expected = kd / i_eff;
+    assert!(
+        (omega - expected).abs() < 0.01 * expected,
+        "ω_max = {omega:.6e} 1/s, k_d / I_eff = {expected:.6e} 1/s"
+    );
+}
