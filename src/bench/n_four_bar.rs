@@ -3,7 +3,8 @@
 //! the normal loader like any user file. N + 1 cranks of length L, pinned to
 //! the ground at x = 0, L, …, N L, joined at their tips by N couplers of
 //! length L: 2N + 1 links, N loops. Every link is a uniform bar of m = 1 kg,
-//! L = 1 m (I = m L²/12 about its centre, 1e-4 kg m² about its axis).
+//! L = 1 m by default (`Bars`; I = m L²/12 about its centre, 1e-4 kg m²
+//! about its axis).
 //!
 //! Spanning tree: crank i on the ground (joint `crank{i}`, angle φ − π/2
 //! with φ the crank angle from +x), coupler i on the tip of crank i − 1
@@ -21,22 +22,36 @@
 
 use std::fmt::Write;
 
-/// Link length, m, and mass, kg.
-pub const LINK_LENGTH: f64 = 1.0;
-pub const LINK_MASS: f64 = 1.0;
+/// The bars' length, m, and mass, kg (every crank and coupler alike).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bars {
+    pub length: f64,
+    pub mass: f64,
+}
+
+/// A02's bars: 1 m, 1 kg (the bench's family).
+pub const A02_BARS: Bars = Bars {
+    length: 1.0,
+    mass: 1.0,
+};
 /// φ̇(0), rad/s (B₀ at +1 m/s along x).
 pub const CRANK_RATE: f64 = -1.0;
 
-/// URDF text of the N-four-bar with `n` ≥ 1 windows.
+/// URDF text of the N-four-bar with `n` ≥ 1 windows and A02's bars.
 pub fn urdf(n: usize) -> String {
+    urdf_with(n, A02_BARS)
+}
+
+/// URDF text of the N-four-bar with `n` ≥ 1 windows of `bars`.
+pub fn urdf_with(n: usize, bars: Bars) -> String {
     let mut out = String::new();
     // Writing to a String cannot fail.
-    let _ = write_urdf(&mut out, n);
+    let _ = write_urdf(&mut out, n, bars);
     out
 }
 
-fn write_urdf(out: &mut String, n: usize) -> std::fmt::Result {
-    let (l, m) = (LINK_LENGTH, LINK_MASS);
+fn write_urdf(out: &mut String, n: usize, bars: Bars) -> std::fmt::Result {
+    let (l, m) = (bars.length, bars.mass);
     let i_bar = m * l * l / 12.0;
     let quarter = std::f64::consts::FRAC_PI_2;
     writeln!(out, "<?xml version=\"1.0\"?>")?;

@@ -4,6 +4,7 @@
 pub mod andrews;
 pub mod four_bar_chain;
 pub mod prestressed;
+pub mod references;
 pub mod scenes;
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};

@@ -28,7 +28,9 @@ import numpy as np
 
 
 class Chain:
-    def __init__(self, n, length, rho_a, ei, clamped, gravity=0.0):
+    def __init__(self, n, length, rho_a, ei, clamped, gravity=0.0, rho_i=0.0):
+        """rho_i: the section's rotary inertia per length (rho I, kg m),
+        added to each rod's m l^2/12 (a Rayleigh beam); 0 for a line mass."""
         self.n, self.l = n, length / n
         m = rho_a * self.l
         idx = np.arange(n)
@@ -36,7 +38,7 @@ class Chain:
         a = m * (n - 1 - big + 0.5)
         a[idx, idx] = m * (n - 1 - idx + 0.25)
         self.a = self.l**2 * a
-        self.rot = m * self.l**2 / 12.0
+        self.rot = m * self.l**2 / 12.0 + rho_i * self.l
         self.k = ei / self.l
         self.k0 = 2.0 * ei / self.l if clamped else 0.0
         # d V_g / d psi_j = m g l (N - j - 1/2) cos psi_j

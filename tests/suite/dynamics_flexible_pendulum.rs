@@ -1,8 +1,11 @@
-//! Flexible pendulum against an independent geometrically nonlinear
-//! reference (ANCF cable, 32 elements; values given in the dynamics issue):
-//! chord angle pin → tip −1.661126 rad at t = 0.5 s and −3.133443 rad at
-//! t = 1.0 s; tip deflection relative to the tangent at the pin oscillating
-//! at 73.30 Hz with a peak of 0.2725 mm over the first second.
+//! Flexible pendulum against two independent geometrically nonlinear
+//! references: the ANCF cable (32 elements; values given in the dynamics
+//! issue): chord angle pin → tip −1.661126 rad at t = 0.5 s and −3.133443
+//! rad at t = 1.0 s; tip deflection relative to the tangent at the pin
+//! oscillating at 73.30 Hz with a peak of 0.2725 mm over the first second;
+//! and the whole tip-deflection and chord-angle history of the Hencky chain
+//! (tests/data/flexible_pendulum_reference.py: rigid rods and rotational
+//! springs, no modes, no floating frame; N = 20/40 Richardson-extrapolated).
 
 use crate::common;
 
@@ -13,7 +16,10 @@ use flexdyn::sim::{Controls, InitialConditions, Simulation, SolverConfig};
 struct Run {
     chord_05: f64,
     chord_10: f64,
+    /// (t, tip deflection) every step.
     deflection: Vec<(f64, f64)>,
+    /// The unwrapped chord angle every step (at the times of `deflection`).
+    chord: Vec<f64>,
 }
 
 fn run(model: flexdyn::model::Model) -> Run {
@@ -31,6 +37,7 @@ fn run(model: flexdyn::model::Model) -> Run {
         chord_05: 0.0,
         chord_10: 0.0,
         deflection: Vec::new(),
+        chord: Vec::new(),
     };
     for step in 1..=10_000u32 {
         sim.step(&Controls::NONE).expect("no divergence");
@@ -46,6 +53,7 @@ fn run(model: flexdyn::model::Model) -> Run {
             - std::f64::consts::PI;
         chord_prev = chord;
         out.deflection.push((snap.time, d.tip_displacement.y));
+        out.chord.push(chord);
         if step == 5_000 {
             out.chord_05 = chord;
         }
@@ -148,4 +156,76 @@ fn eight_modes_match_ancf_reference() {
 #[test]
 fn eight_in_plane_modes_match_ancf_reference() {
     check("8 (plane xy)", common::flexible_pendulum_in_plane(8), 0.01);
+}
+
+/// Largest |deflection − reference| and |chord − reference| over the
+/// samples of `series` (t, deflection, chord) that fall on the reference's
+/// 1 ms grid, and the reference's peak |deflection|.
+pub(crate) fn history_errors(series: &[(f64, f64, f64)]) -> (f64, f64, f64) {
+    let reference = common::references::flexible_pendulum();
+    let dt = reference[1].t - reference[0].t;
+    let (mut deflection, mut chord, mut compared) = (0.0_f64, 0.0_f64, 0);
+    for &(t, d, c) in series {
+        let i = (t / dt).round() as usize;
+        if (t - i as f64 * dt).abs() > 1e-9 || i >= reference.len() {
+            continue;
+        }
+        let r = reference[i];
+        assert!((r.t - t).abs() < 1e-9, "reference time {} vs {t}", r.t);
+        deflection = deflection.max((d - r.deflection).abs());
+        chord = chord.max((c - r.chord).abs());
+        compared += 1;
+    }
+    assert!(
+        compared >= 400,
+        "only {compared} samples on the reference grid"
+    );
+    let peak = reference
+        .iter()
+        .map(|r| r.deflection.abs())
+        .fold(0.0, f64::max);
+    (deflection, chord, peak)
+}
+
+/// (t, deflection, chord) of `run` for `history_errors`.
+fn series(r: &Run) -> Vec<(f64, f64, f64)> {
+    r.deflection
+        .iter()
+        .zip(&r.chord)
+        .map(|(&(t, d), &c)| (t, d, c))
+        .collect()
+}
+
+// The Hencky chain of tests/data/flexible_pendulum_reference.py carries the
+// section's rotary inertia ρI, as flexdyn's beam does (a line-mass chain,
+// like the ANCF cable, swings 1.4e-4 rad ahead at 0.5 s). Its own error,
+// the change of its Richardson extrapolation from N = 5/10 to 10/20, is
+// 1.6e-5 m in the deflection and 2.8e-6 rad in the chord (the 10/20
+// extrapolation itself is closer: N = 20 is 3.4e-6 m from it); its time
+// error (h/2) 1e-8 m. Measured, flexdyn with 8 clamped 3-D modes (rk4 at
+// 1e-4 s): chord history within 1.23e-5 rad, deflection history within
+// 5.09e-5 m (18.6 % of the 0.2738 mm peak). The deflection error grows
+// with time: a phase drift of the 73 Hz vibration (flexdyn 73.17 Hz, the
+// chain 73.25 Hz), the same with 4 and 8 in-plane modes (so not modal
+// truncation) and larger than the reference's error; left open (reported).
+// Without `deformation_inertia` the history is 2.3e-5 m off, nearer: the
+// bound is not tight enough to tell that model error apart. A rigid
+// pendulum misses the deflection by its peak, 2.74e-4 m, and a line mass
+// the chord by 1.4e-4 rad. Bounds: 6e-5 m and 2.5e-5 rad.
+#[test]
+fn eight_modes_follow_the_hencky_chain_deflection_history() {
+    let r = run(three_d(8));
+    let (deflection, chord, peak) = history_errors(&series(&r));
+    println!(
+        "8 modes vs Hencky chain: deflection {:.3e} m ({:.2e} of the peak {:.4} mm), chord {chord:.2e} rad",
+        deflection,
+        deflection / peak,
+        peak * 1e3
+    );
+    assert!(deflection < 6e-5, "deflection history {deflection:.3e} m");
+    assert!(chord < 2.5e-5, "chord history {chord:.3e} rad");
+    assert!(
+        peak > 4.0 * 6e-5,
+        "a rigid pendulum would pass: peak {peak:.3e} m"
+    );
 }

@@ -7,11 +7,9 @@
 use std::collections::BTreeMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-
 use crate::common;
 use common::scenes::simulation;
-use flexdyn::model::{Attachment, EffectSet, Model};
+use flexdyn::model::Model;
 use flexdyn::sim::{Controls, InitialConditions, Simulation};
 
 /// Arithmetic–geometric mean of a and b (converges quadratically: 8
@@ -112,77 +110,22 @@ fn rigid_pendulum_keeps_its_phase_over_a_thousand_periods() {
     assert!(sim.stats.residual_position_max < 1e-10);
 }
 
-fn frame(x: f64, y: f64, angle: f64) -> Isometry3<f64> {
-    Isometry3::from_parts(
-        Translation3::new(x, y, 0.0),
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), angle),
-    )
-}
-
-fn at(link: &str, body: Option<usize>, frame: Isometry3<f64>) -> Attachment {
-    Attachment {
-        link: link.into(),
-        body,
-        frame,
-        node: None,
-    }
-}
-
-/// The IFToMM N-four-bar family generalised to `n` loops: n + 1 cranks of
-/// length L pivoted on the ground at x = i L (revolute about z), their tips
-/// joined by n couplers of length L, every bar a uniform slender link of mass
-/// m (tests/common slender_link). Tree: the cranks and, on crank i, coupler
-/// i; loop joints close coupler i on crank i + 1. Drawn with the cranks
-/// vertical; every loop is a parallelogram, so the coupler translates.
+/// The IFToMM N-four-bar family generalised to `n` loops, as
+/// `flexdyn::bench::n_four_bar` writes it (n + 1 cranks of length L pivoted
+/// on the ground at x = i L, their tips joined by n couplers of length L,
+/// every bar uniform of mass m; every loop a parallelogram, so the couplers
+/// translate), loaded from a temporary directory like a user's file.
 fn four_bar_chain(n: usize, m: f64, l: f64) -> Model {
-    let mut bodies = Vec::new();
-    let mut joints = Vec::new();
-    for i in 0..=n {
-        bodies.push(common::slender_link(&format!("crank{i}"), m, l));
-    }
-    for i in 0..n {
-        bodies.push(common::slender_link(&format!("coupler{i}"), m, l));
-    }
-    let identity = Isometry3::identity();
-    for i in 0..=n {
-        let name = format!("crank{i}");
-        joints.push(common::revolute_z(
-            &format!("pivot{i}"),
-            at("world", None, frame(i as f64 * l, 0.0, FRAC_PI_2)),
-            at(&name, Some(i), identity),
-            false,
-        ));
-    }
-    for i in 0..n {
-        let crank = format!("crank{i}");
-        let coupler = format!("coupler{i}");
-        joints.push(common::revolute_z(
-            &format!("pin{i}"),
-            at(&crank, Some(i), frame(l, 0.0, -FRAC_PI_2)),
-            at(&coupler, Some(n + 1 + i), identity),
-            false,
-        ));
-        joints.push(common::revolute_z(
-            &format!("loop{i}"),
-            at(&coupler, Some(n + 1 + i), frame(l, 0.0, 0.0)),
-            at(
-                &format!("crank{}", i + 1),
-                Some(i + 1),
-                frame(l, 0.0, -FRAC_PI_2),
-            ),
-            true,
-        ));
-    }
-    Model {
-        name: format!("four_bar_chain_{n}"),
-        ground_links: vec!["world".into()],
-        bodies,
-        joints,
-        springs: vec![],
-        drives: vec![],
-        effects: EffectSet::default_set(),
-        gravity: Vector3::new(0.0, -9.81, 0.0),
-    }
+    use flexdyn::bench::n_four_bar;
+    let dir = std::env::temp_dir().join(format!("flexdyn-long-runs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    let bars = n_four_bar::Bars { length: l, mass: m };
+    std::fs::write(dir.join("chain.urdf"), n_four_bar::urdf_with(n, bars)).expect("write");
+    let scene = dir.join("chain.yaml");
+    std::fs::write(&scene, n_four_bar::scene("chain.urdf", n, 1.0)).expect("write");
+    let loaded = flexdyn::load::load_scene(&scene, &[]).unwrap_or_else(|e| panic!("{e}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    loaded.model
 }
 
 /// A chain of 20 four-bar loops (21 cranks, 20 couplers of 0.2 m and
@@ -202,15 +145,25 @@ fn four_bar_chain(n: usize, m: f64, l: f64) -> Model {
 fn twenty_four_bar_loops_pass_their_flat_configurations() {
     let (n, m, l) = (20, 0.2, 0.2);
     let model = four_bar_chain(n, m, l);
+    let crank_joints: Vec<usize> = (0..=n)
+        .map(|i| {
+            let name = format!("crank{i}");
+            model
+                .joints
+                .iter()
+                .position(|j| j.name == name)
+                .expect("crank joint")
+        })
+        .collect();
     let mut velocities = BTreeMap::new();
-    velocities.insert(0, 6.0);
+    velocities.insert(crank_joints[0], 6.0);
     let initial = InitialConditions {
         positions: BTreeMap::new(),
         velocities,
     };
     let config = common::projected(flexdyn::integrate::Method::Rk4, 1e-3);
     let mut sim = Simulation::new(model, config, &initial).expect("assembles");
-    let rate0 = sim.observe(&Controls::NONE).expect("observable").joints[0].velocity;
+    let rate0 = sim.observe(&Controls::NONE).expect("observable").joints[crank_joints[0]].velocity;
     assert!((rate0 - 6.0).abs() < 1e-12, "initial crank rate {rate0}");
     let t_end = 1.0;
     let steps = (t_end / 1e-3_f64).round() as u64;
@@ -221,7 +174,7 @@ fn twenty_four_bar_loops_pass_their_flat_configurations() {
         sim.step(&Controls::NONE)
             .unwrap_or_else(|d| panic!("{}", d.message));
         let snap = sim.observe(&Controls::NONE).expect("observable");
-        let raw = snap.joints[0].position;
+        let raw = snap.joints[crank_joints[0]].position;
         unwrapped += (raw - prev_raw + PI).rem_euclid(2.0 * PI) - PI;
         prev_raw = raw;
         // sin φ changes sign at the flat configurations φ = jπ
@@ -229,8 +182,8 @@ fn twenty_four_bar_loops_pass_their_flat_configurations() {
             flat_passes += 1;
         }
         prev_sin = unwrapped.sin();
-        for i in 1..=n {
-            let d = (snap.joints[i].position - raw + PI).rem_euclid(2.0 * PI) - PI;
+        for &j in &crank_joints[1..] {
+            let d = (snap.joints[j].position - raw + PI).rem_euclid(2.0 * PI) - PI;
             branch = branch.max(d.abs());
         }
     }
