@@ -1,4 +1,4 @@
-//! `deformations` and `markers` (the deformed beam centre lines).
+//! `deformations` and `markers` (the deformed beam centre lines and tubes).
 
 use crate::msgs::flexdyn::{Deformation, Deformations};
 use crate::msgs::geometry_msgs::{Point, Vector3};
@@ -7,6 +7,7 @@ use crate::msgs::visualization_msgs::{Marker, MarkerArray};
 use crate::output::Snapshot;
 
 use super::header;
+use super::tube::Tubes;
 
 /// Namespace of the beam centre-line markers; the id is the flexible link's
 /// index in URDF order, so each link keeps its marker for the whole run.
@@ -40,37 +41,38 @@ pub fn deformations(snap: &Snapshot) -> Deformations {
     }
 }
 
-/// `markers`: one LINE_STRIP through the deformed beam nodes of every
-/// flexible link, in the link frame and frame-locked (it moves with `/tf`).
-pub fn markers(snap: &Snapshot) -> MarkerArray {
-    MarkerArray {
-        markers: snap
-            .deformations
-            .iter()
-            .enumerate()
-            .map(|(i, d)| Marker {
-                header: header(snap.time, &d.link),
-                ns: BEAM_MARKER_NS.to_string(),
-                id: i as i32,
-                r#type: Marker::LINE_STRIP,
-                action: Marker::ADD,
-                scale: Vector3 {
-                    x: BEAM_LINE_WIDTH,
-                    y: 0.0,
-                    z: 0.0,
-                },
-                color: ColorRGBA {
-                    r: 0.1,
-                    g: 0.5,
-                    b: 0.9,
-                    a: 1.0,
-                },
-                frame_locked: true,
-                points: d.node_positions.iter().map(|p| point(p.coords)).collect(),
-                ..Marker::default()
-            })
-            .collect(),
-    }
+/// `markers`: per flexible link (URDF order) a LINE_STRIP through the
+/// deformed beam nodes, then per link its tube mesh (`tubes`); all in the
+/// link frame and frame-locked (they move with `/tf`).
+pub fn markers(snap: &Snapshot, tubes: &Tubes) -> MarkerArray {
+    let mut markers: Vec<Marker> = snap
+        .deformations
+        .iter()
+        .enumerate()
+        .map(|(i, d)| Marker {
+            header: header(snap.time, &d.link),
+            ns: BEAM_MARKER_NS.to_string(),
+            id: i as i32,
+            r#type: Marker::LINE_STRIP,
+            action: Marker::ADD,
+            scale: Vector3 {
+                x: BEAM_LINE_WIDTH,
+                y: 0.0,
+                z: 0.0,
+            },
+            color: ColorRGBA {
+                r: 0.1,
+                g: 0.5,
+                b: 0.9,
+                a: 1.0,
+            },
+            frame_locked: true,
+            points: d.node_positions.iter().map(|p| point(p.coords)).collect(),
+            ..Marker::default()
+        })
+        .collect();
+    markers.extend(tubes.markers(snap));
+    MarkerArray { markers }
 }
 
 fn point(p: nalgebra::Vector3<f64>) -> Point {

@@ -23,6 +23,7 @@ mod joints;
 mod publication;
 mod table;
 mod time;
+mod tube;
 
 pub use deformation::{deformations, markers, BEAM_MARKER_NS};
 pub use description::robot_description;
@@ -37,3 +38,7 @@ pub use table::{
     TF_STATIC,
 };
 pub use time::{header, sim_time_nanos, stamp};
+pub use tube::{
+    nodal_curvatures, strain_colour, LinkTube, SectionOutline, Tubes, CIRCLE_SEGMENTS,
+    DEFAULT_STRAIN_SCALE, TUBE_MARKER_NS,
+};

@@ -9,6 +9,7 @@ use crate::msgs::{to_cdr, RosMessage};
 use crate::output::{Frame, Schedule};
 
 use super::table::{Delivery, Topic, PUBLISHED};
+use super::tube::{Tubes, DEFAULT_STRAIN_SCALE};
 use super::{
     clock, constraint_residuals, deformations, diagnostics, joint_states, markers,
     robot_description, status, tf, tf_static, CLOCK, CONSTRAINT_RESIDUALS, DEFORMATIONS,
@@ -52,11 +53,14 @@ pub struct Publication {
     resets: u64,
     /// Before every frame id of `/tf`, `/tf_static` and `markers`.
     frame_prefix: String,
+    /// The tube meshes on `markers`.
+    tubes: Tubes,
 }
 
 impl Publication {
     pub fn new(model: Model) -> Self {
         Publication {
+            tubes: Tubes::new(&model, DEFAULT_STRAIN_SCALE),
             model,
             diagnostics: Schedule::new(DIAGNOSTICS_PERIOD),
             resets: 0,
@@ -96,7 +100,7 @@ impl Publication {
         &self,
         snap: &crate::output::Snapshot,
     ) -> crate::msgs::visualization_msgs::MarkerArray {
-        let mut msg = markers(snap);
+        let mut msg = markers(snap, &self.tubes);
         for m in &mut msg.markers {
             m.header.frame_id.insert_str(0, &self.frame_prefix);
         }

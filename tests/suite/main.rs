@@ -52,3 +52,4 @@ mod servo;
 mod shape_integrals;
 mod tf_tree;
 mod topics;
+mod topics_tube;

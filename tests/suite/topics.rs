@@ -90,7 +90,9 @@ fn flexible_pendulum_messages() {
     assert!(d.links[0].tip_displacement.y.abs() > 0.0);
     round_trip(&d);
 
-    let m = topics::markers(&snap);
+    let tubes = topics::Tubes::new(&sim.model, topics::DEFAULT_STRAIN_SCALE);
+    let m = topics::markers(&snap, &tubes);
+    assert_eq!(m.markers.len(), 2);
     let beam = &m.markers[0];
     assert_eq!((beam.ns.as_str(), beam.id), (topics::BEAM_MARKER_NS, 0));
     assert_eq!(beam.r#type, 4);
