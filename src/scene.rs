@@ -95,6 +95,8 @@ pub struct RosSettings {
     /// Put before every frame id on `/tf`, `/tf_static` and `markers`
     /// (robot_state_publisher's `frame_prefix`).
     pub frame_prefix: String,
+    /// Outer-fibre bending strain drawn red by the tube markers (blue at 0).
+    pub marker_strain_scale: f64,
 }
 
 impl Default for RosSettings {
@@ -105,6 +107,7 @@ impl Default for RosSettings {
             publish_rate: 100.0,
             realtime_factor: 1.0,
             frame_prefix: String::new(),
+            marker_strain_scale: crate::topics::DEFAULT_STRAIN_SCALE,
         }
     }
 }
@@ -184,6 +187,7 @@ impl Scene {
     pub fn validate(&self) -> std::result::Result<(), SceneError> {
         let positive = [
             ("ros.publish_rate", self.ros.publish_rate),
+            ("ros.marker_strain_scale", self.ros.marker_strain_scale),
             ("record.rate", self.record.rate),
         ];
         for (key, value) in positive {

@@ -51,8 +51,10 @@ impl Recorder {
             // Now, so that a bag cut by SIGKILL still opens (rewritten at the end).
             write_bag_metadata(dir, &file.progress())?;
         }
-        let prefix = loaded.scene.ros.frame_prefix.clone();
-        let publication = Publication::new(loaded.model.clone()).with_frame_prefix(&prefix);
+        let ros = &loaded.scene.ros;
+        let publication = Publication::new(loaded.model.clone())
+            .with_frame_prefix(&ros.frame_prefix)
+            .with_strain_scale(ros.marker_strain_scale);
         for message in publication.latched(&loaded.robot_description) {
             file.write(&message)?;
         }
@@ -61,11 +63,10 @@ impl Recorder {
             dropped_messages: AtomicU64::new(0),
             failed: AtomicBool::new(false),
         });
-        let model = loaded.model.clone();
         let thread_shared = shared.clone();
         let worker = std::thread::Builder::new()
             .name("flexdyn-recorder".into())
-            .spawn(move || worker::run(file, model, &prefix, receiver, thread_shared))
+            .spawn(move || worker::run(file, publication, receiver, thread_shared))
             .map_err(|e| RecordError::new(&path, Failure::Thread(e)))?;
         Ok(Recorder {
             period: 1.0 / options.rate,

@@ -7,7 +7,6 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::Receiver;
 use std::sync::Arc;
 
-use crate::model::Model;
 use crate::output::OwnedFrame;
 use crate::topics::Publication;
 
@@ -23,16 +22,15 @@ pub struct Shared {
 }
 
 /// Write every frame from `frames` until the sender is dropped, then finish
-/// the file; frame ids carry `frame_prefix`, as the node's do. The first write error stops writing and is returned.
+/// the file, with the node's `publication` (frame prefix, marker colours),
+/// so it holds what the node sends. The first write error stops writing and is returned.
 pub fn run(
     mut file: McapFile,
-    model: Model,
-    frame_prefix: &str,
+    mut publication: Publication,
     frames: Receiver<Box<OwnedFrame>>,
     shared: Arc<Shared>,
 ) -> Result<FileSummary, RecordError> {
     crate::thread_priority::yield_to_physics();
-    let mut publication = Publication::new(model).with_frame_prefix(frame_prefix);
     let mut error: Option<RecordError> = None;
     for owned in frames {
         if error.is_some() {

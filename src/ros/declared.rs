@@ -86,6 +86,15 @@ pub const PARAMETERS: &[ParameterSpec] = &[
         value: |s| ParameterValue::string(s.ros.frame_prefix.as_str()),
     },
     ParameterSpec {
+        name: "marker_strain_scale",
+        scene_key: Some("ros.marker_strain_scale"),
+        r#type: parameter_type::DOUBLE,
+        description: "outer-fibre bending strain the tube markers draw red (blue at 0)",
+        constraints: FIXED,
+        access: Access::ReadOnly,
+        value: double!(ros.marker_strain_scale),
+    },
+    ParameterSpec {
         name: "publish_rate",
         scene_key: Some("ros.publish_rate"),
         r#type: parameter_type::DOUBLE,

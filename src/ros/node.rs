@@ -174,7 +174,8 @@ impl RosNode {
             commands,
             publishers,
             publication: Publication::new(s.model.clone())
-                .with_frame_prefix(&s.scene.ros.frame_prefix),
+                .with_frame_prefix(&s.scene.ros.frame_prefix)
+                .with_strain_scale(s.scene.ros.marker_strain_scale),
             table: CommandTable::new(&s.model),
             _node: node,
             requests: s.requests,

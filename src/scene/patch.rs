@@ -41,6 +41,7 @@ pub enum Setting {
     Namespace(String),
     FramePrefix(String),
     PublishRate(f64),
+    MarkerStrainScale(f64),
     RealtimeFactor(f64),
     /// `None` = no recording.
     RecordMcap(Option<PathBuf>),
@@ -61,7 +62,7 @@ const GROUPS: [&str; 9] = [
 ];
 
 /// Every leaf key, for the message about an unknown one.
-const KEYS: [&str; 24] = [
+const KEYS: [&str; 25] = [
     "robot",
     "duration",
     "gravity",
@@ -83,6 +84,7 @@ const KEYS: [&str; 24] = [
     "ros.namespace",
     "ros.frame_prefix",
     "ros.publish_rate",
+    "ros.marker_strain_scale",
     "ros.realtime_factor",
     "record.mcap",
     "record.rate",
@@ -139,6 +141,7 @@ impl Setting {
             "ros.namespace" => Setting::Namespace(typed(key, v)?),
             "ros.frame_prefix" => Setting::FramePrefix(typed(key, v)?),
             "ros.publish_rate" => Setting::PublishRate(typed(key, v)?),
+            "ros.marker_strain_scale" => Setting::MarkerStrainScale(typed(key, v)?),
             "ros.realtime_factor" => Setting::RealtimeFactor(typed(key, v)?),
             "record.mcap" => Setting::RecordMcap(typed(key, v)?),
             "record.rate" => Setting::RecordRate(typed(key, v)?),
@@ -183,6 +186,7 @@ impl Setting {
             Setting::Namespace(n) => scene.ros.namespace = n.clone(),
             Setting::FramePrefix(p) => scene.ros.frame_prefix = p.clone(),
             Setting::PublishRate(r) => scene.ros.publish_rate = *r,
+            Setting::MarkerStrainScale(e) => scene.ros.marker_strain_scale = *e,
             Setting::RealtimeFactor(r) => scene.ros.realtime_factor = *r,
             Setting::RecordMcap(p) => scene.record.mcap = p.clone(),
             Setting::RecordRate(r) => scene.record.rate = *r,
@@ -234,6 +238,7 @@ impl fmt::Display for Setting {
             Setting::Namespace(n) => ("ros.namespace".into(), json!(n)),
             Setting::FramePrefix(p) => ("ros.frame_prefix".into(), json!(p)),
             Setting::PublishRate(r) => ("ros.publish_rate".into(), json!(r)),
+            Setting::MarkerStrainScale(e) => ("ros.marker_strain_scale".into(), json!(e)),
             Setting::RealtimeFactor(r) => ("ros.realtime_factor".into(), json!(r)),
             Setting::RecordMcap(p) => ("record.mcap".into(), json!(p)),
             Setting::RecordRate(r) => ("record.rate".into(), json!(r)),

@@ -68,6 +68,13 @@ impl Publication {
         }
     }
 
+    /// The same, with the tubes' colour scale: `strain` drawn red
+    /// (docs/interface.md §4, scene key `ros.marker_strain_scale`).
+    pub fn with_strain_scale(mut self, strain: f64) -> Self {
+        self.tubes.strain_scale = strain;
+        self
+    }
+
     /// The same, with `prefix` before every frame id (the `frame_prefix`
     /// parameter, docs/interface.md §4).
     pub fn with_frame_prefix(mut self, prefix: &str) -> Self {

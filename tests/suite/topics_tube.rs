@@ -258,3 +258,60 @@ fn publication_carries_centre_lines_then_tubes() {
     println!("markers of the default scene: {} bytes", message.data.len());
     assert!(message.data.len() < 24_000, "{}", message.data.len());
 }
+
+/// `ros.marker_strain_scale` sets the strain drawn red: halving it doubles
+/// t = ε/scale of every unsaturated point; it must be a positive number.
+#[test]
+fn strain_scale_comes_from_the_scene() {
+    let path = Path::new("config/scenes/two_link_arm.yaml");
+    let set = |v: &str| vec![format!("ros.marker_strain_scale={v}")];
+    let loaded = load_file(path, &set("2.0e-5")).unwrap();
+    assert_eq!(loaded.scene.ros.marker_strain_scale, 2.0e-5);
+    let (sim, snap) = simulate(&loaded, 3000);
+    let status = RunStatus {
+        integrator: "rk4",
+        stabilization: "projection",
+        step_size: 1e-4,
+        state: RunState::Running,
+        resets: 0,
+        realtime_factor_target: 1.0,
+        realtime_factor: 1.0,
+        step_wall_time: 1e-5,
+        deadline_misses: 0,
+        worst_lateness: 0.0,
+        ticks: 0,
+        sinks: vec![],
+        commands: None,
+    };
+    let frame = Frame {
+        snapshot: &snap,
+        stats: &sim.stats,
+        status: &status,
+    };
+    let tube_colours = |scale: f64| {
+        let mut publication = Publication::new(sim.model.clone()).with_strain_scale(scale);
+        let encoded = publication.frame(&frame);
+        let message = encoded
+            .iter()
+            .find(|e| e.topic.name == topics::MARKERS.name)
+            .unwrap();
+        let array: MarkerArray = from_cdr(&message.data).unwrap();
+        array.markers[2].colors.clone()
+    };
+    let (fine, coarse) = (tube_colours(2.0e-5), tube_colours(4.0e-5));
+    let mut unsaturated = 0;
+    for (f, c) in fine.iter().zip(&coarse) {
+        if f.r < 1.0 {
+            assert!((f.r - 2.0 * c.r).abs() < 1e-6, "{} vs {}", f.r, c.r);
+            unsaturated += 1;
+        }
+    }
+    assert!(unsaturated > 0 && unsaturated < fine.len());
+    for bad in ["0", "-1e-3", ".nan"] {
+        let Err(err) = load_file(path, &set(bad)) else {
+            panic!("{bad} accepted");
+        };
+        let err = err.to_string();
+        assert!(err.contains("ros.marker_strain_scale"), "{bad}: {err}");
+    }
+}
