@@ -68,6 +68,7 @@ install(PROGRAMS
   launch_scripts/set_realtime_factor.py
   launch_scripts/watch_residuals.py
   launch_scripts/plot_recording.py
+  launch_scripts/foxglove_layout.py
   DESTINATION lib/${PROJECT_NAME})
 install(FILES
   launch_scripts/flexdyn_peer.py

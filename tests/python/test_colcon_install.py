@@ -65,6 +65,7 @@ def test_install_tree(install):
         "lib/flexdyn/check_node.py",
         "lib/flexdyn/set_realtime_factor.py",
         "lib/flexdyn/watch_residuals.py",
+        "lib/flexdyn/foxglove_layout.py",
         "lib/flexdyn/flexdyn_peer.py",
         "lib/flexdyn/flexdyn_cyclone.py",
         "lib/flexdyn/flexdyn_rclpy.py",
