@@ -9,6 +9,7 @@ use crate::msgs::{to_cdr, RosMessage};
 use crate::output::{Frame, Schedule};
 
 use super::table::{Delivery, Topic, PUBLISHED};
+use super::tube::{Tubes, DEFAULT_STRAIN_SCALE};
 use super::{
     clock, constraint_residuals, deformations, diagnostics, joint_states, markers,
     robot_description, status, tf, tf_static, CLOCK, CONSTRAINT_RESIDUALS, DEFORMATIONS,
@@ -52,16 +53,26 @@ pub struct Publication {
     resets: u64,
     /// Before every frame id of `/tf`, `/tf_static` and `markers`.
     frame_prefix: String,
+    /// The tube meshes on `markers`.
+    tubes: Tubes,
 }
 
 impl Publication {
     pub fn new(model: Model) -> Self {
         Publication {
+            tubes: Tubes::new(&model, DEFAULT_STRAIN_SCALE),
             model,
             diagnostics: Schedule::new(DIAGNOSTICS_PERIOD),
             resets: 0,
             frame_prefix: String::new(),
         }
+    }
+
+    /// The same, with the tubes' colour scale: `strain` drawn red
+    /// (docs/interface.md §4, scene key `ros.marker_strain_scale`).
+    pub fn with_strain_scale(mut self, strain: f64) -> Self {
+        self.tubes.strain_scale = strain;
+        self
     }
 
     /// The same, with `prefix` before every frame id (the `frame_prefix`
@@ -96,7 +107,7 @@ impl Publication {
         &self,
         snap: &crate::output::Snapshot,
     ) -> crate::msgs::visualization_msgs::MarkerArray {
-        let mut msg = markers(snap);
+        let mut msg = markers(snap, &self.tubes);
         for m in &mut msg.markers {
             m.header.frame_id.insert_str(0, &self.frame_prefix);
         }
