@@ -9,6 +9,7 @@
 //! range, is an error naming it.
 
 mod error;
+mod floating;
 mod names;
 mod patch;
 mod solver;
@@ -16,6 +17,7 @@ mod timing;
 
 pub use crate::model::{DriveKind, Linear, Profile, ProfileSample, Signal, Sine, SpinUp};
 pub use error::SceneError;
+pub use floating::FloatingInitial;
 pub use names::{absolute_namespace, check_node_identity};
 pub use patch::{ScenePatch, Setting};
 pub use solver::{
@@ -74,12 +76,14 @@ impl Default for Scene {
     }
 }
 
-/// Initial joint coordinates (rad or m) and rates; joints not listed start at 0.
+/// Initial joint coordinates (rad or m) and rates; joints not listed start
+/// at 0. Floating joints: pose and twist (not listed: the URDF pose, at rest).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Initial {
     pub positions: BTreeMap<String, f64>,
     pub velocities: BTreeMap<String, f64>,
+    pub floating: BTreeMap<String, FloatingInitial>,
 }
 
 /// `ros`: the node and its pacing.
@@ -225,6 +229,9 @@ impl Scene {
                     format!("must be finite, got {v}"),
                 ));
             }
+        }
+        for (joint, start) in &self.initial.floating {
+            start.validate(&format!("initial.floating.{joint}"))?;
         }
         check_node_identity(&self.ros.node_name, &self.ros.namespace)
             .map_err(|(key, message)| SceneError::new(format!("ros.{key}"), message))

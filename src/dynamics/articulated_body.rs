@@ -204,7 +204,10 @@ impl ArticulatedTree {
             node.s = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => stack(&z, &z.cross(&d_b)),
                 JointKind::Prismatic => stack(&zero, &z),
-                JointKind::Fixed | JointKind::Spherical => Vector6::zeros(),
+                JointKind::Fixed
+                | JointKind::Spherical
+                | JointKind::Floating
+                | JointKind::Planar => Vector6::zeros(),
             };
             // The velocity-product terms c; the momenta carry none.
             node.c = match (load, joint.kind) {
@@ -223,9 +226,13 @@ impl ArticulatedTree {
                         &(w_p.cross(&w_p.cross(&r)) + 2.0 * rate * w_p.cross(&z)),
                     )
                 }
-                (Load::Forces, JointKind::Fixed | JointKind::Spherical) => {
-                    stack(&zero, &w_p.cross(&w_p.cross(&r)))
-                }
+                (
+                    Load::Forces,
+                    JointKind::Fixed
+                    | JointKind::Spherical
+                    | JointKind::Floating
+                    | JointKind::Planar,
+                ) => stack(&zero, &w_p.cross(&w_p.cross(&r))),
             };
         }
     }

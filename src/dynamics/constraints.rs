@@ -16,6 +16,8 @@
 //! | prismatic | d·p(a₁) = d·p(a₂) = 0; p(a₁)·c(a) = p(a₂)·c(a) = p(a₁)·c(a₂) = 0 |
 //! | fixed | P_c = P_p; p(a₁)·c(a) = p(a₂)·c(a) = p(a₁)·c(a₂) = 0 |
 //! | spherical | P_c = P_p |
+//! | planar | d·p(a) = 0; p(a₁)·c(a) = p(a₂)·c(a) = 0 |
+//! | floating | none |
 //!
 //! A prescribed revolute coordinate θ_d(t) adds c(a₁)·u(t) = 0 with
 //! u(t) = p(a₂) cos θ_d − p(a₁) sin θ_d (= sin(θ − θ_d)); a prescribed
@@ -342,6 +344,12 @@ pub fn evaluate_constraints(
                 w.perpendicular_fixed(&a1, &a2);
             }
             JointKind::Spherical => (0..3).for_each(|i| w.point_coincidence(i)),
+            JointKind::Planar => {
+                w.translation(&a, (0.0, 0.0, 0.0));
+                w.perpendicular_fixed(&a1, &a);
+                w.perpendicular_fixed(&a2, &a);
+            }
+            JointKind::Floating => {}
         }
         if let Some(profile) = block.drive {
             let sample = profile.at(t);

@@ -18,7 +18,7 @@ fn along(fk: &FrameKinematics, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>)
 }
 
 /// (coordinate, rate) of a joint with one coordinate, from its two frames;
-/// `None` for fixed and spherical joints. The angle is in (−π, π]; callers
+/// `None` for fixed, spherical, floating and planar joints. The angle is in (−π, π]; callers
 /// unwrap it (`unwrap_angle`).
 pub fn joint_coordinate(
     joint: &Joint,
@@ -43,7 +43,7 @@ pub fn joint_coordinate(
             let dd = child.vel - parent.vel;
             Some((d.dot(&u), dd.dot(&u) + d.dot(&ud)))
         }
-        JointKind::Fixed | JointKind::Spherical => None,
+        JointKind::Fixed | JointKind::Spherical | JointKind::Floating | JointKind::Planar => None,
     }
 }
 
@@ -74,7 +74,7 @@ pub fn joint_position_at(model: &Model, ws: &Workspace, ji: usize) -> Option<f64
             )
         }
         JointKind::Prismatic => Some((pos_c - pos_p).dot(&along(&axes_p, a))),
-        JointKind::Fixed | JointKind::Spherical => None,
+        JointKind::Fixed | JointKind::Spherical | JointKind::Floating | JointKind::Planar => None,
     }
 }
 

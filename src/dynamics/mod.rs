@@ -223,7 +223,7 @@ fn apply_joint_effort(
                 &mut ws.force,
             );
         }
-        JointKind::Fixed | JointKind::Spherical => {}
+        JointKind::Fixed | JointKind::Spherical | JointKind::Floating | JointKind::Planar => {}
     }
 }
 

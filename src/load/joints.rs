@@ -81,18 +81,8 @@ pub fn tree_joint(attach: &Attacher, j: &TreeJoint) -> Result<Joint> {
         urdf_rs::JointType::Prismatic => JointKind::Prismatic,
         urdf_rs::JointType::Fixed => JointKind::Fixed,
         urdf_rs::JointType::Spherical => JointKind::Spherical,
-        urdf_rs::JointType::Floating | urdf_rs::JointType::Planar => {
-            // Rejected with the same message when the XML is first read.
-            let kind = match u.joint_type {
-                urdf_rs::JointType::Floating => "floating",
-                _ => "planar",
-            };
-            return Err(Error::input(
-                attach.urdf,
-                at,
-                format!("joint '{}': type '{kind}' is not supported yet", u.name),
-            ));
-        }
+        urdf_rs::JointType::Floating => JointKind::Floating,
+        urdf_rs::JointType::Planar => JointKind::Planar,
     };
     let origin = pose(Vector3::from(u.origin.xyz.0), Vector3::from(u.origin.rpy.0));
     let (damping, friction) = u
@@ -127,7 +117,8 @@ pub fn tree_joint(attach: &Attacher, j: &TreeJoint) -> Result<Joint> {
     })
 }
 
-/// The normalised joint axis; a zero axis is an error for joints that move along it.
+/// The normalised joint axis; a zero axis is an error for joints that move
+/// along it and for planar joints (their plane normal).
 pub fn unit_axis(
     urdf: &Path,
     at: &str,
@@ -138,7 +129,7 @@ pub fn unit_axis(
     let norm = axis.norm();
     if norm > 1e-12 {
         Ok(axis / norm)
-    } else if kind.has_coordinate() {
+    } else if kind.has_coordinate() || kind == JointKind::Planar {
         Err(Error::input(
             urdf,
             at,

@@ -3,7 +3,7 @@
 
 use crate::model::{Drive, Model};
 use crate::scene::Scene;
-use crate::sim::InitialConditions;
+use crate::sim::{FloatingStart, InitialConditions};
 
 use super::Loaded;
 
@@ -21,7 +21,7 @@ pub fn drives(scene: &Scene, model: &Model) -> Vec<Drive> {
 }
 
 impl Loaded {
-    /// `initial.positions` / `initial.velocities` by joint index.
+    /// `initial.positions` / `initial.velocities` / `initial.floating` by joint index.
     pub fn initial_conditions(&self) -> InitialConditions {
         let by_index = |m: &std::collections::BTreeMap<String, f64>| {
             m.iter()
@@ -31,6 +31,20 @@ impl Loaded {
         InitialConditions {
             positions: by_index(&self.scene.initial.positions),
             velocities: by_index(&self.scene.initial.velocities),
+            floating: self
+                .scene
+                .initial
+                .floating
+                .iter()
+                .filter_map(|(name, f)| {
+                    let start = FloatingStart {
+                        pose: f.pose(),
+                        linear_velocity: f.linear_velocity.into(),
+                        angular_velocity: f.angular_velocity.into(),
+                    };
+                    self.model.joint_index(name).map(|j| (j, start))
+                })
+                .collect(),
         }
     }
 

@@ -6,11 +6,12 @@ use std::path::Path;
 
 use super::model_builder::FlexibleLink;
 use crate::error::{Error, Result};
-use crate::model::{Effect, Model};
+use crate::model::{Effect, JointKind, Model};
 use crate::scene::{DriveKind, Scene};
 
 /// Every `drives` and `initial` key names a joint of `model` (from `urdf`)
-/// that has a coordinate; errors name the scene key and the joint.
+/// that has a coordinate, every `initial.floating` key a floating joint;
+/// errors name the scene key and the joint.
 pub fn check_joint_names(
     scene_file: &Path,
     urdf: &Path,
@@ -35,6 +36,27 @@ pub fn check_joint_names(
                 .keys()
                 .map(|j| (format!("initial.velocities.{j}"), j, None)),
         );
+    for joint in scene.initial.floating.keys() {
+        let key = format!("initial.floating.{joint}");
+        let Some(index) = model.joint_index(joint) else {
+            return Err(Error::input(
+                scene_file,
+                key,
+                format!("no joint named '{joint}' in {}", urdf.display()),
+            ));
+        };
+        let kind = model.joints[index].kind;
+        if kind != JointKind::Floating {
+            return Err(Error::input(
+                scene_file,
+                key,
+                format!(
+                    "joint '{joint}' is {}, not floating: a pose and twist are for floating joints",
+                    kind.as_str()
+                ),
+            ));
+        }
+    }
     for (key, joint, drive) in keyed {
         let Some(index) = model.joint_index(joint) else {
             return Err(Error::input(

@@ -106,15 +106,11 @@ fn check_joint_element(file: &Path, node: Node) -> Result<()> {
     let name = at.string("name")?;
     let kind = at.string("type")?;
     match kind {
-        "revolute" | "continuous" | "prismatic" | "fixed" | "spherical" => {}
-        "floating" | "planar" => {
-            return Err(at.error(format!(
-                "joint '{name}': type '{kind}' is not supported yet"
-            )))
-        }
+        "revolute" | "continuous" | "prismatic" | "fixed" | "spherical" | "floating"
+        | "planar" => {}
         other => {
             return Err(at.error(format!(
-                "joint '{name}': unknown type '{other}' (expected revolute, continuous, prismatic or fixed)"
+                "joint '{name}': unknown type '{other}' (expected revolute, continuous, prismatic, fixed, spherical, floating or planar)"
             )))
         }
     }

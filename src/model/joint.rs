@@ -10,6 +10,11 @@ pub enum JointKind {
     Prismatic,
     Fixed,
     Spherical,
+    /// A free body: no constraint equation (docs/interface.md §3).
+    Floating,
+    /// The child moves in the plane normal to the axis: two translations
+    /// in the plane and the rotation about the axis.
+    Planar,
 }
 
 impl JointKind {
@@ -18,11 +23,13 @@ impl JointKind {
         match self {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 5,
             JointKind::Fixed => 6,
-            JointKind::Spherical => 3,
+            JointKind::Spherical | JointKind::Planar => 3,
+            JointKind::Floating => 0,
         }
     }
 
-    /// Whether the joint has one scalar coordinate (angle or displacement).
+    /// Whether the joint has one scalar coordinate (angle or displacement);
+    /// floating and planar joints have several and are not in `joint_states`.
     pub fn has_coordinate(self) -> bool {
         matches!(
             self,
@@ -37,6 +44,8 @@ impl JointKind {
             JointKind::Prismatic => "prismatic",
             JointKind::Fixed => "fixed",
             JointKind::Spherical => "spherical",
+            JointKind::Floating => "floating",
+            JointKind::Planar => "planar",
         }
     }
 }
@@ -71,7 +80,8 @@ pub struct Joint {
     pub kind: JointKind,
     pub parent: Attachment,
     pub child: Attachment,
-    /// Unit joint axis in the joint frame (revolute, continuous, prismatic).
+    /// Unit joint axis in the joint frame (revolute, continuous, prismatic;
+    /// the plane normal of a planar joint).
     pub axis: Vector3<f64>,
     pub limit: Option<JointLimit>,
     /// Viscous damping from `<dynamics damping>`, N·m·s/rad or N·s/m.

@@ -27,6 +27,21 @@ use super::SimError;
 pub struct InitialConditions {
     pub positions: BTreeMap<usize, f64>,
     pub velocities: BTreeMap<usize, f64>,
+    /// Pose and twist of floating joints (others start at the URDF pose, at rest).
+    pub floating: BTreeMap<usize, FloatingStart>,
+}
+
+/// The start of a floating joint's child, relative to the parent joint
+/// frame (parent link frame × joint `<origin>`) and expressed in it
+/// (docs/interface.md §2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloatingStart {
+    /// Child link frame in the joint frame.
+    pub pose: Isometry3<f64>,
+    /// Velocity of the child link origin relative to the joint frame, m/s.
+    pub linear_velocity: Vector3<f64>,
+    /// Angular velocity of the child relative to the parent, rad/s.
+    pub angular_velocity: Vector3<f64>,
 }
 
 /// Iterations the assembly may take (far from the manifold, more than a step's projection).
@@ -92,7 +107,7 @@ pub fn assemble_initial_state(
         // Without loops, or with every joint of a loop requested (values
         // consistent only at the end of the path): one Newton solve from
         // the tree configuration at the requested values.
-        tree_kinematics(model, &ws, &mut state, &value, &rate)?;
+        tree_kinematics(model, &ws, &mut state, &value, &rate, &initial.floating)?;
         let report = close(model, &mut ws, &mut holds, &mut state, &|ji| {
             initial.positions.get(&ji).copied()
         })?;
@@ -173,7 +188,14 @@ fn assemble_by_continuation(
         }
     };
     let at = |s: f64| move |ji: usize| initial.positions.get(&ji).map(|_| scaled(ji, s));
-    tree_kinematics(model, ws, state, &|ji| scaled(ji, 0.0), rate)?;
+    tree_kinematics(
+        model,
+        ws,
+        state,
+        &|ji| scaled(ji, 0.0),
+        rate,
+        &initial.floating,
+    )?;
     let report = close(model, ws, holds, state, &at(0.0))?;
     if !report.converged {
         return Err(not_assembled(
@@ -220,13 +242,16 @@ fn not_assembled(where_: &str, report: &ProjectionReport) -> SimError {
 }
 
 /// Place every body by the tree joints (breadth first from the ground), with
-/// joint values `value` and rates `rate`; bodies undeformed.
+/// joint values `value` and rates `rate`, floating joints at `floating`
+/// (planar ones, and floating ones not listed, at the joint frame, at
+/// rest relative to the parent); bodies undeformed.
 fn tree_kinematics(
     model: &Model,
     ws: &Workspace,
     state: &mut State,
     value: &dyn Fn(usize) -> f64,
     rate: &dyn Fn(usize) -> f64,
+    floating: &BTreeMap<usize, FloatingStart>,
 ) -> Result<(), SimError> {
     let layout = &ws.layout;
     let nb = model.bodies.len();
@@ -261,7 +286,10 @@ fn tree_kinematics(
                 JointKind::Prismatic => {
                     Isometry3::from_parts(Translation3::from(axis * q), UnitQuaternion::identity())
                 }
-                JointKind::Fixed | JointKind::Spherical => Isometry3::identity(),
+                JointKind::Floating => floating.get(&ji).map_or(Isometry3::identity(), |f| f.pose),
+                JointKind::Fixed | JointKind::Spherical | JointKind::Planar => {
+                    Isometry3::identity()
+                }
             };
             let joint_world = parent_pose * joint.parent.frame;
             let child_pose = joint_world * motion * joint.child.frame.inverse();
@@ -277,7 +305,15 @@ fn tree_kinematics(
                     v_c += (axis_w * qd).cross(&(r_c - pj));
                 }
                 JointKind::Prismatic => v_c += axis_w * qd,
-                JointKind::Fixed | JointKind::Spherical => {}
+                // Ṙ_c = Ṙ_p + ω_p × (R_c − R_p) + J v_rel, ω_c = ω_p + J ω_rel
+                // with J the joint frame's world rotation.
+                JointKind::Floating => {
+                    if let Some(f) = floating.get(&ji) {
+                        v_c += joint_world.rotation * f.linear_velocity;
+                        w_c += joint_world.rotation * f.angular_velocity;
+                    }
+                }
+                JointKind::Fixed | JointKind::Spherical | JointKind::Planar => {}
             }
             pose[c] = child_pose;
             vel[c] = (v_c, w_c);

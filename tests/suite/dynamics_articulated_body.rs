@@ -111,6 +111,7 @@ fn largest_difference(model: Model, rates: &[(usize, f64)]) -> f64 {
     let initial = InitialConditions {
         positions: BTreeMap::new(),
         velocities: rates.iter().copied().collect(),
+        ..Default::default()
     };
     let mut sim =
         Simulation::new(model, projected(Method::Rk4, 1e-3), &initial).expect("assembles");
@@ -179,6 +180,7 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
     let initial = InitialConditions {
         positions: BTreeMap::new(),
         velocities: rates.iter().copied().collect(),
+        ..Default::default()
     };
     let mut sim = Simulation::new(branched_tree(), projected(Method::Rk4, 1e-3), &initial)
         .expect("assembles");

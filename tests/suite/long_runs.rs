@@ -207,6 +207,7 @@ fn twenty_four_bar_loops_pass_their_flat_configurations() {
     let initial = InitialConditions {
         positions: BTreeMap::new(),
         velocities,
+        ..Default::default()
     };
     let config = common::projected(flexdyn::integrate::Method::Rk4, 1e-3);
     let mut sim = Simulation::new(model, config, &initial).expect("assembles");
