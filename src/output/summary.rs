@@ -47,6 +47,16 @@ pub struct LinkSummary {
     pub orientation: [f64; 4],
 }
 
+/// A floating joint's child in the joint frame (docs/interface.md §5).
+#[derive(Debug, Serialize)]
+pub struct FloatingSummary {
+    pub position: [f64; 3],
+    /// [x, y, z, w]
+    pub orientation: [f64; 4],
+    pub linear_velocity: [f64; 3],
+    pub angular_velocity: [f64; 3],
+}
+
 #[derive(Debug, Serialize)]
 pub struct FlexibleLinkSummary {
     pub modal_coordinates: Vec<f64>,
@@ -123,6 +133,9 @@ pub struct Summary {
     pub wall_time: f64,
     pub joints: BTreeMap<String, JointSummary>,
     pub links: BTreeMap<String, LinkSummary>,
+    /// Floating joints by name (absent when the robot has none).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub floating: BTreeMap<String, FloatingSummary>,
     pub flexible_links: BTreeMap<String, FlexibleLinkSummary>,
     pub residuals: ResidualSummary,
     pub energy: EnergySummary,
@@ -175,6 +188,22 @@ impl Summary {
                 )
             })
             .collect();
+        let floating = snap
+            .floating
+            .iter()
+            .map(|f| {
+                let q = f.orientation.coords;
+                (
+                    f.joint.clone(),
+                    FloatingSummary {
+                        position: f.position.into(),
+                        orientation: [q[0], q[1], q[2], q[3]],
+                        linear_velocity: f.linear_velocity.into(),
+                        angular_velocity: f.angular_velocity.into(),
+                    },
+                )
+            })
+            .collect();
         let flexible_links = snap
             .deformations
             .iter()
@@ -197,6 +226,7 @@ impl Summary {
             wall_time,
             joints,
             links,
+            floating,
             flexible_links,
             residuals: ResidualSummary {
                 position_max: stats.residual_position_max,

@@ -58,7 +58,7 @@ impl FloatingInitial {
                     format!("{key}.quaternion"),
                     format!(
                         "must be a unit quaternion [x, y, z, w], got norm {norm} \
-                         (allowed 1 ± {UNIT_QUATERNION_TOLERANCE})"
+                         (allowed 1 ± {UNIT_QUATERNION_TOLERANCE:e})"
                     ),
                 ));
             }

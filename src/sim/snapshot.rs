@@ -1,9 +1,10 @@
 //! One observation of the system at the current state.
 
-use nalgebra::{Point3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Point3, Rotation3, UnitQuaternion, Vector3};
 
 use crate::dynamics::energy::{energy, Energy};
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
+use crate::dynamics::kinematics::frame_kinematics;
 use crate::dynamics::servo::servo_effort;
 use crate::dynamics::{State, Workspace};
 use crate::model::{DriveKind, JointKind, Model};
@@ -23,6 +24,21 @@ pub struct LinkPose {
     pub name: String,
     pub position: Vector3<f64>,
     pub orientation: UnitQuaternion<f64>,
+}
+
+/// A floating joint's child relative to the parent joint frame (parent
+/// link frame × joint `<origin>`), expressed in that frame: the quantities
+/// of the scene's `initial.floating` keys (docs/interface.md §2, §5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FloatingSample {
+    pub joint: String,
+    /// Child link origin, m.
+    pub position: Vector3<f64>,
+    pub orientation: UnitQuaternion<f64>,
+    /// Velocity of the child link origin relative to the joint frame, m/s.
+    pub linear_velocity: Vector3<f64>,
+    /// Angular velocity of the child relative to the parent, rad/s.
+    pub angular_velocity: Vector3<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -58,6 +74,8 @@ pub struct Snapshot {
     /// Every joint with a coordinate (tree joints in URDF order, then loop joints).
     pub joints: Vec<JointSample>,
     pub links: Vec<LinkPose>,
+    /// Every floating joint, in joint order.
+    pub floating: Vec<FloatingSample>,
     pub deformations: Vec<DeformationSample>,
     pub residuals: ResidualSample,
     pub energy: Energy,
@@ -151,8 +169,39 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
         time: state.t,
         joints,
         links,
+        floating: floating_samples(model, ws),
         deformations,
         residuals,
         energy: energy(model, state, ws),
     }
+}
+
+/// The floating joints' children in their joint frames J (origin P, axes
+/// e_k, world): pose Jᵀ(R − P), JᵀA; twist Jᵀ(Ṙ − Ṗ − ω_J × (R − P)),
+/// Jᵀ(ω − ω_J) with the frame's angular velocity ω_J = ½ Σ_k e_k × ė_k
+/// (ė_k = ω_J × e_k for orthonormal e_k).
+fn floating_samples(model: &Model, ws: &Workspace) -> Vec<FloatingSample> {
+    model
+        .joints
+        .iter()
+        .filter(|j| j.kind == JointKind::Floating)
+        .filter_map(|j| {
+            let bk = &ws.bodies[j.child.body?];
+            let fp = frame_kinematics(model, &ws.bodies, &j.parent);
+            let axes = Matrix3::from_columns(&fp.axes);
+            let w_frame = (0..3)
+                .map(|k| fp.axes[k].cross(&fp.axes_vel[k]))
+                .sum::<Vector3<f64>>()
+                * 0.5;
+            let d = bk.r_world - fp.pos;
+            let rotation = Rotation3::from_matrix(&(axes.transpose() * bk.rotation));
+            Some(FloatingSample {
+                joint: j.name.clone(),
+                position: axes.transpose() * d,
+                orientation: UnitQuaternion::from_rotation_matrix(&rotation),
+                linear_velocity: axes.transpose() * (bk.rdot_world - fp.vel - w_frame.cross(&d)),
+                angular_velocity: axes.transpose() * (bk.rotation * bk.omega_body - w_frame),
+            })
+        })
+        .collect()
 }

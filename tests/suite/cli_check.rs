@@ -68,7 +68,7 @@ check_rejects! {
     wrong_yaml_type: "wrong_type.yaml" => ["duration", "line 2"];
     missing_robot_file: "missing_robot.yaml" => ["no_such_robot.urdf"];
     drive_on_missing_joint: "drive_missing_joint.yaml" => ["drives.elbow", "'elbow'"];
-    floating_joint: "floating_joint.urdf" => ["type 'floating' is not supported yet"];
+    floating_start_on_fixed_joint: "floating_initial_on_fixed.yaml" => ["initial.floating.j2", "not floating"];
     missing_file: "no_such_file.urdf" => ["cannot read"];
 }
 

@@ -78,10 +78,16 @@ bad_input! {
     link_with_two_parents: "two_parents.urdf" => ["<joint name=\"j3\">", "link 'b' has two parents"];
     duplicate_link_name: "duplicate_link.urdf" => ["line 10", "duplicate link name 'a'"];
     duplicate_joint_name: "duplicate_joint.urdf" => ["line 22", "duplicate joint name 'j1'"];
-    floating_joint: "floating_joint.urdf"
-        => ["joint 'shoulder': type 'floating' is not supported yet"];
-    planar_joint: "planar_joint.urdf"
-        => ["joint 'shoulder': type 'planar' is not supported yet"];
+    planar_joint_with_a_zero_axis: "planar_zero_axis.urdf"
+        => ["<joint name=\"table\">", "zero length"];
+    floating_start_not_finite: "floating_initial_nan.yaml"
+        => ["initial.floating.free.position", "must be finite"];
+    floating_start_not_a_unit_quaternion: "floating_initial_quaternion.yaml"
+        => ["initial.floating.free.quaternion", "unit quaternion", "norm 0.8485"];
+    floating_start_unknown_key: "floating_initial_unknown_key.yaml"
+        => ["line 6, column 7", "angular_rate"];
+    floating_start_on_a_fixed_joint: "floating_initial_on_fixed.yaml"
+        => ["initial.floating.j2", "joint 'j2' is fixed, not floating"];
     massless_rigid_link: "massless_rigid_link.urdf" => ["<link name=\"b\">", "no mass"];
     zero_joint_axis: "zero_axis.urdf" => ["<joint name=\"j1\">", "zero length"];
     loop_joint_naming_a_missing_link: "loop_joint_missing_link.urdf"
