@@ -32,6 +32,7 @@ mod effects_modal_damping;
 mod effects_selection;
 mod effects_spin_up;
 mod effects_tip_mass_stiffening;
+mod free_body_3d;
 mod free_free_modes;
 mod fuzz_inputs;
 mod genalpha_flexible;

@@ -1,0 +1,407 @@
+//! Free bodies in 3-D (issue 15.2): floating and planar joints.
+//!
+//! * A free flexible beam (tests/data/free_beam_3d.{urdf,yaml}: 1 m,
+//!   0.3 × 0.1 m, E = 5e7 Pa, 6 free-free modes from 14 to 68 Hz) thrown
+//!   spinning near its intermediate principal axis, no gravity, no damping:
+//!   the reference is conservation. Linear momentum, angular momentum about
+//!   the centre of mass and energy are computed here from the body's shape
+//!   integrals (docs/theory.md §2: ū = ū₀ + S p, r = R + A ū) with the
+//!   formulas written out below, not with flexdyn's mass matrix or energy.
+//! * A rigid box thrown near its intermediate axis (Dzhanibekov effect)
+//!   against an independent RK4 integration of Euler's equations
+//!   I ω̇ + ω × I ω = 0 in the body frame.
+//! * A rigid slab on a tilted planar joint under gravity: a free body in
+//!   2-D, its centre of mass on the analytic parabola, its angle growing at
+//!   the initial rate, the constraints held.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+use flexdyn::dynamics::BodyKinematics;
+use flexdyn::model::{Body, EffectSet, FlexibleBody, Joint, JointKind, Model, RigidInertia};
+use flexdyn::sim::{Controls, FloatingStart, InitialConditions, Simulation};
+
+use crate::common;
+
+fn data(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+/// Momenta and energy of one flexible body from its shape integrals:
+///   S_t = S̄₀ + S̄ p,  E_kl = E⁰_kl + J_kl·p + J_lk·p + pᵀ S_kl p,
+///   I_O = tr(E) 1 − E,  h_f,k = ε_kij (J_ij + pᵀ S_ij)·ṗ  (= ∫ρ ū × S ṗ),
+///   L = m Ṙ + A (ω̄ × S_t + S̄ ṗ),
+///   H_world = R × L + A (S_t × Aᵀ Ṙ + I_O ω̄ + h_f),
+///   T = ½ m |Ṙ|² + Ṙ·A(ω̄ × S_t + S̄ ṗ) + ½ ω̄ᵀ I_O ω̄ + ω̄·h_f + ½ ṗᵀ (Σ_k S_kk) ṗ,
+///   U = ½ Σ ω_i² p_i².
+/// Returns (L, H about the centre of mass R + A S_t / m, T + U).
+fn flexible_momenta(flex: &FlexibleBody, bk: &BodyKinematics) -> (Vector3<f64>, Vector3<f64>, f64) {
+    let ig = &flex.integrals;
+    let (p, pd) = (&bk.p, &bk.pdot);
+    let s_t = ig.first_moment + &ig.s_bar * p;
+    let mut e = ig.second_moment;
+    let mut c = Matrix3::zeros(); // c_ij = (J_ij + pᵀ S_ij)·ṗ
+    for k in 0..3 {
+        for l in 0..3 {
+            e[(k, l)] += ig.j_kl[k][l].dot(p)
+                + ig.j_kl[l][k].dot(p)
+                + (p.transpose() * &ig.s_kl[k][l] * p)[0];
+            c[(k, l)] = ig.j_kl[k][l].dot(pd) + (p.transpose() * &ig.s_kl[k][l] * pd)[0];
+        }
+    }
+    let i_o = Matrix3::identity() * e.trace() - e;
+    let h_f = Vector3::new(
+        c[(1, 2)] - c[(2, 1)],
+        c[(2, 0)] - c[(0, 2)],
+        c[(0, 1)] - c[(1, 0)],
+    );
+    let a = bk.rotation;
+    let w = bk.omega_body;
+    let s_pd = &ig.s_bar * pd;
+    let rel = w.cross(&s_t) + s_pd;
+    let l = bk.rdot_world * ig.mass + a * rel;
+    let h_world =
+        bk.r_world.cross(&l) + a * (s_t.cross(&(a.transpose() * bk.rdot_world)) + i_o * w + h_f);
+    let centre = bk.r_world + a * s_t / ig.mass;
+    let h_c = h_world - centre.cross(&l);
+    let mut sum_skk = ig.s_kl[0][0].clone();
+    sum_skk += &ig.s_kl[1][1];
+    sum_skk += &ig.s_kl[2][2];
+    let kinetic = 0.5 * ig.mass * bk.rdot_world.norm_squared()
+        + bk.rdot_world.dot(&(a * rel))
+        + 0.5 * w.dot(&(i_o * w))
+        + w.dot(&h_f)
+        + 0.5 * (pd.transpose() * &sum_skk * pd)[0];
+    let elastic: f64 = flex
+        .omega
+        .iter()
+        .zip(p.iter())
+        .map(|(om, q)| 0.5 * om * om * q * q)
+        .sum();
+    (l, h_c, kinetic + elastic)
+}
+
+/// The free flexible beam over 10 s (rk4, h = 1e-4 s: h ω_max = 0.043, so
+/// the scheme's own energy error, O((h ω)⁴) per period, is far below the
+/// bounds), spun at 3 rad/s about its intermediate axis (I = 0.675, 6.82,
+/// 7.36 kg·m² about the centre; λ = 2.45 /s, so it tumbles within the
+/// run) with 0.05 rad/s about the beam axis. Conservation is the
+/// reference: L and H_c to 1e-10 relative, energy to 1e-9 relative
+/// (measured 1.4e-13, 7.6e-14, 1.0e-10). The same beam without
+/// `deformation_inertia` (the rotation–deformation coupling of the mass
+/// matrix frozen at the undeformed body) drifts in H_c by 1.3e-6 and in
+/// energy by 4.5e-8 within 1 s (measured): 10⁴ and 45 times the bounds.
+/// A dropped gyroscopic term ω × I ω keeps ω̄ constant, so H = A I ω̄ turns
+/// with the body and misses by O(|H_c|).
+/// Largest relative drift of (L, H_c, E) over `steps` steps of the free
+/// beam scene with `overrides`, and the largest tip deflection.
+fn free_beam_drift(overrides: &[&str], steps: usize) -> ([f64; 3], f64) {
+    let mut sim = common::scenes::simulation_at(&data("free_beam_3d.yaml"), overrides);
+    assert_eq!(sim.model.joints[0].kind, JointKind::Floating);
+    assert_eq!(sim.model.constraint_equation_count(), 0);
+    let flex = sim.model.bodies[0].flexible.clone().expect("flexible");
+    let snap = sim.observe(&Controls::NONE).expect("observable");
+    assert!(
+        snap.joints.is_empty(),
+        "a floating joint has no joint_states entry"
+    );
+    let (l0, h0, e0) = flexible_momenta(&flex, &sim.ws.bodies[0]);
+    let mut drift = [0.0f64; 3];
+    let mut max_tip = 0.0f64;
+    for _ in 0..steps {
+        sim.step(&Controls::NONE).expect("no divergence");
+        let snap = sim.observe(&Controls::NONE).expect("observable");
+        max_tip = max_tip.max(snap.deformations[0].tip_displacement.norm());
+        let (l, h, e) = flexible_momenta(&flex, &sim.ws.bodies[0]);
+        drift[0] = drift[0].max((l - l0).norm() / l0.norm());
+        drift[1] = drift[1].max((h - h0).norm() / h0.norm());
+        drift[2] = drift[2].max((e - e0).abs() / e0);
+    }
+    (drift, max_tip)
+}
+
+#[test]
+fn free_flexible_beam_conserves_momenta_and_energy() {
+    // The scene spins the beam about link y: check that y is the
+    // intermediate principal axis (inertia about the centre, undeformed).
+    let sim = common::scenes::simulation_at(&data("free_beam_3d.yaml"), &[]);
+    let ig = &sim.model.bodies[0]
+        .flexible
+        .as_ref()
+        .expect("flexible")
+        .integrals;
+    let c = ig.first_moment / ig.mass;
+    let i_c = ig.inertia_origin()
+        - (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * ig.mass;
+    println!("free beam: inertia about the centre {:.4}", i_c.diagonal());
+    assert!(
+        i_c[(0, 0)] < i_c[(1, 1)] && i_c[(1, 1)] < i_c[(2, 2)],
+        "{i_c}"
+    );
+    let off = (i_c - Matrix3::from_diagonal(&i_c.diagonal())).amax();
+    assert!(off < 1e-12 * i_c.amax(), "{i_c}");
+    let ([dl, dh, de], max_tip) = free_beam_drift(&[], 100_000);
+    println!("free beam 10 s: |ΔL|/|L| {dl:.2e}, |ΔH|/|H| {dh:.2e}, |ΔE|/E {de:.2e}, max tip deflection {max_tip:.2e} m");
+    assert!(max_tip > 1e-5, "the beam must deform: {max_tip}");
+    assert!(dl <= 1e-10, "linear momentum drifts by {dl:.2e}");
+    assert!(dh <= 1e-10, "angular momentum drifts by {dh:.2e}");
+    assert!(de <= 1e-9, "energy drifts by {de:.2e}");
+    // The same beam without `deformation_inertia` (first moment, inertia
+    // tensor and coupling integrals frozen at their undeformed values: the
+    // rotation–deformation coupling of the mass matrix dropped) against the
+    // same conservation laws over 1 s.
+    let ([wl, wh, we], _) = free_beam_drift(&["effects=[elasticity]"], 10_000);
+    println!(
+        "without deformation_inertia, 1 s: |ΔL|/|L| {wl:.2e}, |ΔH|/|H| {wh:.2e}, |ΔE|/E {we:.2e}"
+    );
+    assert!(
+        wh.max(wl).max(we) > 1e-8,
+        "the bounds must see the dropped coupling"
+    );
+}
+
+/// A rigid box on a floating joint from the world: mass 1 kg, principal
+/// moments I = (1, 2, 3) kg·m² along the link axes.
+fn tumbling_box() -> Model {
+    Model {
+        name: "tumbling_box".into(),
+        ground_links: vec!["world".into()],
+        bodies: vec![Body {
+            name: "box".into(),
+            inertia: RigidInertia {
+                mass: 1.0,
+                first_moment: Vector3::zeros(),
+                inertia_origin: Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0)),
+            },
+            flexible: None,
+        }],
+        joints: vec![Joint {
+            name: "free".into(),
+            kind: JointKind::Floating,
+            parent: common::attach("world", None, 0.0),
+            child: common::attach("box", Some(0), 0.0),
+            axis: Vector3::x(),
+            limit: None,
+            damping: 0.0,
+            friction: 0.0,
+            is_loop: false,
+        }],
+        springs: vec![],
+        drives: vec![],
+        effects: EffectSet::default_set(),
+        gravity: Vector3::zeros(),
+    }
+}
+
+/// Euler's equations I ω̇ = −ω × I ω (principal axes, body frame) by
+/// classical RK4 with step h, sampled every `every` steps.
+fn euler_rk4(
+    inertia: Vector3<f64>,
+    w0: Vector3<f64>,
+    h: f64,
+    steps: usize,
+    every: usize,
+) -> Vec<Vector3<f64>> {
+    let f = |w: &Vector3<f64>| -(w.cross(&inertia.component_mul(w))).component_div(&inertia);
+    let mut w = w0;
+    let mut out = vec![w];
+    for k in 1..=steps {
+        let k1 = f(&w);
+        let k2 = f(&(w + k1 * (h / 2.0)));
+        let k3 = f(&(w + k2 * (h / 2.0)));
+        let k4 = f(&(w + k3 * h));
+        w += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (h / 6.0);
+        if k % every == 0 {
+            out.push(w);
+        }
+    }
+    out
+}
+
+/// The Dzhanibekov flip: spun at Ω = 5 rad/s about the intermediate axis
+/// (I₂ = 2) with 0.1 rad/s about the others, the box turns over three
+/// times in 10 s (the perturbation grows as exp(λt), λ = Ω √((I₂−I₁)(I₃−I₂)/(I₁I₃)) =
+/// 2.9 /s at Ω = 5 rad/s). Reference: RK4 of Euler's equations at h =
+/// 2.5e-5 s. Its difference from h = 5e-5 s (1.6e-10 rad/s, measured and
+/// bounded below by 1e-9) is not truncation, which RK4's h⁴ would make 16
+/// times smaller than at 5e-5 s, but round-off that the instability
+/// amplifies between flips: the floor of any reference in f64. flexdyn
+/// integrates the floating body's Newton–Euler equations in R, A, ω̄ with
+/// rk4 at h = 1e-3 s (h Ω = 5e-3); its body-frame ω̄ follows the reference
+/// to 1.7e-10 rad/s over 10 s and three flips (measured), bounded by 1e-8,
+/// 60 times the reference's floor. A dropped gyroscopic term ω × I ω
+/// leaves ω constant and misses by the flip itself, 2Ω = 10 rad/s.
+#[test]
+fn rigid_box_flips_like_eulers_equations() {
+    let omega0 = Vector3::new(0.1, 5.0, 0.1);
+    let mut floating = BTreeMap::new();
+    floating.insert(
+        0,
+        FloatingStart {
+            pose: nalgebra::Isometry3::identity(),
+            linear_velocity: Vector3::new(0.3, 0.0, 0.0),
+            angular_velocity: omega0,
+        },
+    );
+    let initial = InitialConditions {
+        floating,
+        ..Default::default()
+    };
+    let h = 1e-3;
+    let mut sim = Simulation::new(
+        tumbling_box(),
+        common::projected(flexdyn::integrate::Method::Rk4, h),
+        &initial,
+    )
+    .expect("assembles");
+    let inertia = Vector3::new(1.0, 2.0, 3.0);
+    let reference = euler_rk4(inertia, omega0, 2.5e-5, 400_000, 40);
+    let coarser = euler_rk4(inertia, omega0, 5e-5, 200_000, 20);
+    let reference_error = reference
+        .iter()
+        .zip(&coarser)
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max);
+    assert!(
+        reference_error < 1e-9,
+        "the reference is not converged: {reference_error:.2e}"
+    );
+    let mut error = 0.0f64;
+    let mut flips = 0;
+    let mut sign = 1.0;
+    for w_ref in &reference[1..=10_000] {
+        sim.step(&Controls::NONE).expect("no divergence");
+        let w = sim.state.v.fixed_rows::<3>(3).into_owned();
+        error = error.max((w - w_ref).norm());
+        if w.y * sign < 0.0 {
+            flips += 1;
+            sign = -sign;
+        }
+    }
+    let gyroscopic_miss = reference
+        .iter()
+        .map(|w| (w - omega0).norm())
+        .fold(0.0, f64::max);
+    println!(
+        "Dzhanibekov 10 s: max |ω̄ − ω_ref| {error:.2e} rad/s (reference error {reference_error:.2e}), {flips} sign changes of ω_y, ω constant would miss by {gyroscopic_miss:.2}"
+    );
+    let reference_flips = reference
+        .windows(2)
+        .filter(|w| w[0].y * w[1].y < 0.0)
+        .count();
+    assert_eq!(flips, reference_flips, "sign changes of ω_y");
+    assert!(flips >= 3, "the box must flip: {flips} sign changes of ω_y");
+    assert!(gyroscopic_miss > 3.0);
+    assert!(
+        error <= 1e-8,
+        "ω̄ leaves Euler's equations by {error:.2e} rad/s"
+    );
+    // The free body's centre moves at its initial velocity, to the
+    // round-off of 10⁴ additions reaching 3 m (10⁴ · 2.2e-16 · 3 m ≈ 7e-12 m).
+    let x = sim.state.position(&sim.ws.layout, 0);
+    let dx = (x - Vector3::new(3.0, 0.0, 0.0)).norm();
+    assert!(dx < 1e-11, "the centre is {dx:.2e} m off x = v t");
+}
+
+/// The slab of tests/data/planar_slab.urdf on its tilted planar joint,
+/// gravity −z: started with an in-plane centre velocity v₀ and a rate ω
+/// about the normal n, it moves as a free body in the plane: the centre on
+/// c(t) = c₀ + v₀ t + ½ g_p t², g_p = g − (g·n) n, the orientation
+/// Rot(n, ω t) A₀ (no torque about n acts about the centre: the constraint
+/// force is along n and the constraint torques are normal to n, although
+/// n is no principal axis). rk4 integrates the parabola exactly and the
+/// rotation at h ω = 2e-3 to round-off; 1e-9 m and 1e-9 rad leave room for
+/// the projection's 1e-12 per step. A planar joint that did not let the
+/// body rotate, or that let it leave the plane, misses by the motion
+/// itself (0.8 m, 2 rad); one that dropped gravity's in-plane part by
+/// ½|g_p| t² = 8.2 m.
+#[test]
+fn slab_on_a_planar_joint_moves_as_a_free_body_in_the_plane() {
+    let loaded = flexdyn::load::load_file(&data("planar_slab.urdf"), &[]).expect("loads");
+    let model = loaded.model;
+    assert_eq!(model.joints[0].kind, JointKind::Planar);
+    assert_eq!(model.constraint_equation_count(), 3);
+    let gravity = model.gravity;
+    let c_bar = model.bodies[0].inertia.first_moment / model.bodies[0].inertia.mass;
+    let h = 1e-3;
+    let mut sim = Simulation::new(
+        model,
+        common::projected(flexdyn::integrate::Method::Rk4, h),
+        &InitialConditions::default(),
+    )
+    .expect("assembles");
+    let layout = sim.ws.layout.clone();
+    let a0 = sim.state.orientation(&layout, 0);
+    let n = a0 * Vector3::z();
+    assert!((n - Vector3::new(0.0, -(0.5f64).sin(), 0.5f64.cos())).norm() < 1e-15);
+    let c0 = sim.state.position(&layout, 0) + a0 * c_bar;
+    // v₀ in the plane, ω about n: the origin's velocity is v₀ + ω n × (c_origin − c).
+    let omega = 2.0;
+    let v0 = a0 * Vector3::new(0.4, -0.3, 0.0);
+    let origin_velocity = v0 + (n * omega).cross(&-(a0 * c_bar));
+    let o = layout.v_offset[0];
+    sim.state
+        .v
+        .fixed_rows_mut::<3>(o)
+        .copy_from(&origin_velocity);
+    sim.state
+        .v
+        .fixed_rows_mut::<3>(o + 3)
+        .copy_from(&(Vector3::z() * omega));
+    let g_p = gravity - n * gravity.dot(&n);
+    let (mut dc, mut dangle, mut residual) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 1..=2000 {
+        sim.step(&Controls::NONE).expect("no divergence");
+        let snap = sim.observe(&Controls::NONE).expect("observable");
+        residual = residual
+            .max(snap.residuals.position_norm)
+            .max(snap.residuals.velocity_norm);
+        let t = k as f64 * h;
+        let a = sim.state.orientation(&layout, 0);
+        let c = sim.state.position(&layout, 0) + a * c_bar;
+        let c_exact = c0 + v0 * t + g_p * (0.5 * t * t);
+        dc = dc.max((c - c_exact).norm());
+        let a_exact = UnitQuaternion::from_scaled_axis(n * (omega * t)) * a0;
+        dangle = dangle.max(a.angle_to(&a_exact));
+    }
+    println!("planar slab 2 s: centre {dc:.2e} m, angle {dangle:.2e} rad, residual {residual:.2e}");
+    assert!(residual <= 1e-9, "constraint residual {residual:.2e}");
+    assert!(dc <= 1e-9, "centre leaves the parabola by {dc:.2e} m");
+    assert!(
+        dangle <= 1e-9,
+        "orientation leaves Rot(n, ωt) A₀ by {dangle:.2e} rad"
+    );
+}
+
+/// `/tf` carries the floating joint as a dynamic transform world → beam
+/// equal to the link pose, and the summary's floating section returns the
+/// scene's initial pose and twist at the start.
+#[test]
+fn floating_joint_on_tf_and_in_the_summary() {
+    let mut sim = common::scenes::simulation_at(&data("free_beam_3d.yaml"), &[]);
+    let snap = sim.observe(&Controls::NONE).expect("observable");
+    let f = &snap.floating[0];
+    assert_eq!(f.joint, "free");
+    assert!((f.linear_velocity - Vector3::new(0.1, 0.0, 0.0)).norm() < 1e-15);
+    assert!((f.angular_velocity - Vector3::new(0.05, 3.0, 0.0)).norm() < 1e-15);
+    for _ in 0..100 {
+        sim.step(&Controls::NONE).expect("no divergence");
+    }
+    let snap = sim.observe(&Controls::NONE).expect("observable");
+    let tf = flexdyn::topics::tf(&sim.model, &snap);
+    assert_eq!(tf.transforms.len(), 1);
+    let t = &tf.transforms[0];
+    assert_eq!(
+        (t.header.frame_id.as_str(), t.child_frame_id.as_str()),
+        ("world", "beam")
+    );
+    let link = &snap.links[0];
+    assert_eq!(t.transform.translation.x, link.position.x);
+    assert_eq!(t.transform.rotation.w, link.orientation.coords[3]);
+    // With the world as parent, the floating sample is the link pose.
+    assert!((snap.floating[0].position - link.position).norm() < 1e-15);
+}
