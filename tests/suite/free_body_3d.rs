@@ -9,7 +9,9 @@
 //!   formulas written out below, not with flexdyn's mass matrix or energy.
 //! * A rigid box thrown near its intermediate axis (Dzhanibekov effect)
 //!   against an independent RK4 integration of Euler's equations
-//!   I ω̇ + ω × I ω = 0 in the body frame.
+//!   I ω̇ + ω × I ω = 0 in the body frame, and the same beam made stiff
+//!   (the rigid limit) against Euler's equations with the block's
+//!   analytic inertia.
 //! * A rigid slab on a tilted planar joint under gravity: a free body in
 //!   2-D, its centre of mass on the analytic parabola, its angle growing at
 //!   the initial rate, the constraints held.
@@ -404,4 +406,110 @@ fn floating_joint_on_tf_and_in_the_summary() {
     assert_eq!(t.transform.rotation.w, link.orientation.coords[3]);
     // With the world as parent, the floating sample is the link pose.
     assert!((snap.floating[0].position - link.position).norm() < 1e-15);
+}
+
+/// The beam of tests/data/free_beam_3d.urdf (1 m, 0.3 × 0.1 m, ρ = 2700
+/// kg/m³, 12 elements, 6 free-free modes) with Young's modulus `youngs`,
+/// on a floating joint from the world, no gravity.
+fn free_beam(youngs: f64) -> Model {
+    use flexdyn::model::{BeamAxis, BeamSpec, Material, ModalReference, ModesSpec, Section};
+    let beam = BeamSpec {
+        axis: BeamAxis::X,
+        length: 1.0,
+        elements: 12,
+        material: Material {
+            youngs_modulus: youngs,
+            density: 2700.0,
+            poisson_ratio: 0.3,
+        },
+        section: Section::Rectangle {
+            width: 0.3,
+            height: 0.1,
+        },
+        point_masses: vec![],
+        stations: vec![],
+    };
+    let spec = ModesSpec {
+        count: 6,
+        reference: ModalReference::Free,
+        damping_ratio: None,
+        plane: None,
+    };
+    let mut model = tumbling_box();
+    model.bodies[0] = common::beam_body("beam", &beam, &spec);
+    model.joints[0].child.link = "beam".into();
+    model.effects = EffectSet::default_set();
+    model
+}
+
+/// The rigid limit of the free flexible beam: at E = 5e10 Pa (first mode
+/// 440 Hz against a 3 rad/s spin: centrifugal deformation changes the
+/// inertia by (Ω/ω₁)² ≈ 1e-6) its body-frame ω̄ follows Euler's equations
+/// of the rigid box with the analytic inertia of a 1 × 0.3 × 0.1 m block of
+/// 81 kg, I = m (b² + h², L² + h², L² + b²)/12 (the Euler–Bernoulli beam
+/// with its section's rotary inertia has exactly these moments), through the
+/// tumble near the intermediate axis. Measured against the RK4 reference
+/// of `rigid_box_flips_like_eulers_equations` (floor 1.6e-10 rad/s). The
+/// difference is the elastic coupling, of order (Ω/ω₁)² ∝ 1/E: measured
+/// 3.3e-6 rad/s at E = 5e10 Pa and 3.3e-3 rad/s for the scene's soft beam
+/// (E = 5e7 Pa), so the rigid limit converges at first order in 1/E (ratio
+/// 1000 within 20 %). Bound 1e-4 rad/s on the stiff beam, 30 times the
+/// measured coupling; a rigid-body solver would pass it, but not the
+/// ratio, and a flexible body with a wrong rotational inertia or gyroscopic
+/// term misses by the flip itself (10 rad/s in the box test).
+#[test]
+fn stiff_free_beam_tumbles_like_a_rigid_body() {
+    let (m, l, b, h) = (81.0, 1.0, 0.3, 0.1);
+    let inertia = Vector3::new(b * b + h * h, l * l + h * h, l * l + b * b) * (m / 12.0);
+    let omega0 = Vector3::new(0.05, 3.0, 0.0);
+    let reference = euler_rk4(inertia, omega0, 2.5e-5, 400_000, 40);
+    let deviation = |youngs: f64| {
+        let model = free_beam(youngs);
+        let mut floating = BTreeMap::new();
+        floating.insert(
+            0,
+            FloatingStart {
+                pose: nalgebra::Isometry3::identity(),
+                linear_velocity: Vector3::zeros(),
+                angular_velocity: omega0,
+            },
+        );
+        let initial = InitialConditions {
+            floating,
+            ..Default::default()
+        };
+        let ig = &model.bodies[0]
+            .flexible
+            .as_ref()
+            .expect("flexible")
+            .integrals;
+        assert!((ig.mass - m).abs() < 1e-9 * m, "mass {}", ig.mass);
+        let mut sim = Simulation::new(
+            model,
+            common::projected(flexdyn::integrate::Method::Rk4, 1e-4),
+            &initial,
+        )
+        .expect("assembles");
+        let mut error = 0.0f64;
+        for w_ref in &reference[1..] {
+            for _ in 0..10 {
+                sim.step(&Controls::NONE).expect("no divergence");
+            }
+            let w = sim.state.v.fixed_rows::<3>(3).into_owned();
+            error = error.max((w - w_ref).norm());
+        }
+        error
+    };
+    let stiff = deviation(5e10);
+    let soft = deviation(5e7);
+    println!("free beam against the rigid Euler solution over 10 s: E = 5e10 Pa {stiff:.2e} rad/s, E = 5e7 Pa {soft:.2e} rad/s");
+    assert!(
+        stiff <= 1e-4,
+        "the stiff beam leaves the rigid solution by {stiff:.2e} rad/s"
+    );
+    let ratio = soft / stiff;
+    assert!(
+        (ratio / 1000.0 - 1.0).abs() < 0.2,
+        "the coupling does not scale as 1/E: ratio {ratio:.1}"
+    );
 }
