@@ -5,7 +5,7 @@
 //!
 //! A map value given for a group key (`--set solver={step: 1e-3}`,
 //! `--set initial.positions={a: 0.1}`) sets each key it lists and leaves the
-//! others as they were.
+//! others as they were. `initial.floating.JOINT` is set as a whole entry.
 
 use std::fmt;
 use std::path::PathBuf;
@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use serde::de::DeserializeOwned;
 use serde_json::{json, Value};
 
-use super::{DriveKind, IntegratorKind, Scene, SceneError, StabilizationKind};
+use super::{DriveKind, FloatingInitial, IntegratorKind, Scene, SceneError, StabilizationKind};
 
 /// One scene key set to a typed value.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,6 +27,8 @@ pub enum Setting {
     Modes(Option<usize>),
     InitialPosition(String, f64),
     InitialVelocity(String, f64),
+    /// `initial.floating.JOINT`: the whole entry (keys left out at their defaults).
+    InitialFloating(String, FloatingInitial),
     Drive(String, DriveKind),
     Integrator(IntegratorKind),
     Step(f64),
@@ -48,7 +50,7 @@ pub enum Setting {
 }
 
 /// Keys whose value is a map of further keys.
-const GROUPS: [&str; 9] = [
+const GROUPS: [&str; 10] = [
     "initial",
     "solver",
     "solver.baumgarte",
@@ -57,11 +59,12 @@ const GROUPS: [&str; 9] = [
     "record",
     "initial.positions",
     "initial.velocities",
+    "initial.floating",
     "drives",
 ];
 
 /// Every leaf key, for the message about an unknown one.
-const KEYS: [&str; 24] = [
+const KEYS: [&str; 25] = [
     "robot",
     "duration",
     "gravity",
@@ -69,6 +72,7 @@ const KEYS: [&str; 24] = [
     "modes",
     "initial.positions.JOINT",
     "initial.velocities.JOINT",
+    "initial.floating.JOINT",
     "drives.JOINT",
     "solver.integrator",
     "solver.step",
@@ -112,6 +116,12 @@ impl Setting {
         }
         if let Some(joint) = key.strip_prefix("initial.velocities.") {
             return Ok(vec![Setting::InitialVelocity(
+                joint.into(),
+                typed(key, value)?,
+            )]);
+        }
+        if let Some(joint) = key.strip_prefix("initial.floating.") {
+            return Ok(vec![Setting::InitialFloating(
                 joint.into(),
                 typed(key, value)?,
             )]);
@@ -167,6 +177,9 @@ impl Setting {
             Setting::InitialVelocity(j, x) => {
                 scene.initial.velocities.insert(j.clone(), *x);
             }
+            Setting::InitialFloating(j, f) => {
+                scene.initial.floating.insert(j.clone(), f.clone());
+            }
             Setting::Drive(j, d) => {
                 scene.drives.insert(j.clone(), *d);
             }
@@ -216,6 +229,7 @@ impl fmt::Display for Setting {
             Setting::Modes(n) => ("modes".into(), json!(n)),
             Setting::InitialPosition(j, x) => (format!("initial.positions.{j}"), json!(x)),
             Setting::InitialVelocity(j, x) => (format!("initial.velocities.{j}"), json!(x)),
+            Setting::InitialFloating(j, x) => return write!(f, "initial.floating.{j}={x:?}"),
             Setting::Drive(j, d) => return write!(f, "drives.{j}={d:?}"),
             Setting::Integrator(k) => ("solver.integrator".into(), json!(k.as_str())),
             Setting::Step(h) => return write!(f, "solver.step={h:e}"),
@@ -308,6 +322,24 @@ mod tests {
     use super::*;
     use crate::model::CommandDrive;
     use std::path::Path;
+
+    #[test]
+    fn a_floating_start_is_set_as_a_whole_and_checked() {
+        let s =
+            scene(&["initial.floating.base={position: [1, 2, 3], angular_velocity: [0, 1, 0]}"])
+                .unwrap();
+        let f = &s.initial.floating["base"];
+        assert_eq!(f.position, [1.0, 2.0, 3.0]);
+        assert_eq!(f.angular_velocity, [0.0, 1.0, 0.0]);
+        assert_eq!(f.quaternion, None);
+        let e = scene(&["initial.floating.base={quaternion: [0, 0, 0, 2]}"]).unwrap_err();
+        assert!(
+            e.to_string().contains("initial.floating.base.quaternion"),
+            "{e}"
+        );
+        let e = scene(&["initial.floating.base={spin: 1}"]).unwrap_err();
+        assert!(e.to_string().contains("unknown field `spin`"), "{e}");
+    }
 
     fn scene(overrides: &[&str]) -> crate::error::Result<Scene> {
         let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
