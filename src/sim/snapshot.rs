@@ -62,7 +62,7 @@ pub struct ResidualSample {
     pub position_norm: f64,
     /// max |ġ_i|.
     pub velocity_norm: f64,
-    /// Per joint (tree then loop): max |g| and max |ġ| of its equations.
+    /// Per joint with equations (tree then loop): max |g| and max |ġ| of them.
     pub names: Vec<String>,
     pub position: Vec<f64>,
     pub velocity: Vec<f64>,
@@ -158,7 +158,8 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
         position: Vec::with_capacity(ws.blocks.len()),
         velocity: Vec::with_capacity(ws.blocks.len()),
     };
-    for blk in &ws.blocks {
+    // A floating joint's block has no equation: nothing to report.
+    for blk in ws.blocks.iter().filter(|b| b.rows > 0) {
         residuals.names.push(model.joints[blk.joint].name.clone());
         residuals.position.push(c.g.rows(blk.row0, blk.rows).amax());
         residuals
