@@ -65,7 +65,7 @@ const GROUPS: [&str; 10] = [
 ];
 
 /// Every leaf key, for the message about an unknown one.
-const KEYS: [&str; 25] = [
+const KEYS: [&str; 26] = [
     "robot",
     "duration",
     "gravity",
