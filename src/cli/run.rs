@@ -87,6 +87,10 @@ pub(super) fn run(args: &RunArgs) -> Result<i32> {
     let config = loaded.scene.solver.config();
     let mut sim = Simulation::new(loaded.model.clone(), config, &loaded.initial_conditions())
         .map_err(|m| Error::input(loaded.scene_file(), "initial", m.to_string()))?;
+    for w in &sim.initial_warnings {
+        eprintln!("flexdyn: warning: {w}");
+    }
+    warnings.extend(sim.initial_warnings.iter().cloned());
     if let Some(e) = sim.stability_estimate().filter(|e| e.exceeded) {
         eprintln!("flexdyn: warning: {}", e.message);
         warnings.push(e.message);

@@ -9,7 +9,9 @@
 //!    configuration (requested joints at 0) to the requested values, so the
 //!    assembly stays on the branch the mechanism is drawn in.
 //! 3. Velocities: tree kinematics from the requested joint rates, then the
-//!    velocity projection with the requested rates held.
+//!    remaining rigid-body velocities solved from the velocity constraints
+//!    with the requested rates kept and the elastic rates zero
+//!    (`velocities`), with a warning when a requested rate cannot be kept.
 
 use std::collections::BTreeMap;
 
@@ -17,10 +19,12 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
 use crate::dynamics::{update_kinematics_and_mass, State, Workspace};
-use crate::integrate::projection::{project_positions, project_velocities, ProjectionReport};
+use crate::integrate::projection::{project_positions, ProjectionReport};
 use crate::model::{Drive, DriveKind, JointKind, Linear, Model, Profile};
 
 use super::SimError;
+
+mod velocities;
 
 /// Joint values requested by the scene, by joint index.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -38,11 +42,13 @@ const ASSEMBLY_INCREMENT: f64 = 0.1;
 /// Smallest continuation increment (fraction of the way) before giving up.
 const MIN_ASSEMBLY_FRACTION: f64 = 1e-4;
 
-/// A consistent initial state, or a message saying why it cannot be assembled.
+/// A consistent initial state and the warnings of its assembly (requested
+/// rates that could not be kept), or a message saying why it cannot be
+/// assembled.
 pub fn assemble_initial_state(
     model: &Model,
     initial: &InitialConditions,
-) -> Result<State, SimError> {
+) -> Result<(State, Vec<String>), SimError> {
     let prescribed = |ji: usize| {
         model.drives.iter().find_map(|d| match d.kind {
             DriveKind::Position(p) if d.joint == ji => Some(p.at(0.0)),
@@ -121,8 +127,8 @@ pub fn assemble_initial_state(
         .copied();
     let vel_holds = held(&mut joints, &|ji| assembled[ji]);
     let mut ws = Workspace::with_holds(model, &vel_holds);
-    project_velocities(model, &mut state, &mut ws)?;
-    Ok(state)
+    let warnings = velocities::complete_velocities(model, &mut state, &mut ws, &vel_holds, &rate)?;
+    Ok((state, warnings))
 }
 
 /// Close the loops with the requested joints held at `target` (the

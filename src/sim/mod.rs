@@ -84,6 +84,9 @@ pub struct Simulation {
     highest_frequency: Option<f64>,
     /// The friction modes at the start (for reset).
     initial_friction: Vec<Option<FrictionMode>>,
+    /// Warnings of the initial assembly (requested joint rates that the
+    /// constraints do not allow), for stderr and the summary.
+    pub initial_warnings: Vec<String>,
 }
 
 /// Why a run stopped early: the message says when, which quantity and the likely cause.
@@ -102,7 +105,7 @@ impl Simulation {
         config: SolverConfig,
         initial: &InitialConditions,
     ) -> Result<Self, SimError> {
-        let state = assemble_initial_state(&model, initial)?;
+        let (state, initial_warnings) = assemble_initial_state(&model, initial)?;
         let mut ws = Workspace::new(&model);
         let mut state = state;
         friction::update_modes(&model, &mut state, &mut ws)?;
@@ -127,6 +130,7 @@ impl Simulation {
             initial_state: state.clone(),
             highest_frequency,
             initial_friction: ws.blocks.iter().map(|b| b.friction).collect(),
+            initial_warnings,
             model,
             config,
             state,
