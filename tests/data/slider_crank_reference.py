@@ -44,6 +44,20 @@ axial stretch u(L2), for (NA, NB) = (4, 8). The script prints the largest
 change of each column against (2, 4) and (3, 6) as its convergence
 estimate.
 
+It printed (numpy 2.x, scipy 1.x, on a loaded machine):
+
+    NA =  4, NB =  8: 535481 evaluations, 225 s, residual at t = 0.1 s 1.4e-14
+    NA =  3, NB =  6: 378101 evaluations, 137 s, residual at t = 0.1 s 1.6e-14
+    max |(NA, NB) = (3, 6) - (4, 8)|: slider_m 5.35e-06, chord_angle_rad 8.18e-06, midspan_m 6.23e-07, axial_end_m 4.95e-06
+    NA =  2, NB =  4: 221129 evaluations, 65 s, residual at t = 0.1 s 1.9e-15
+    max |(NA, NB) = (2, 4) - (4, 8)|: slider_m 3.00e-05, chord_angle_rad 4.96e-05, midspan_m 2.82e-06, axial_end_m 2.76e-05
+
+(the midspan deflection, peak 1.98 mm, is converged to ~1e-7 m; the axial
+stretch, which carries the free axial vibration started at t = 0, to a few
+1e-6 m.) The model is linear in the strain: it leaves out the axial
+force's stiffening (u' + w'^2/2), which changes the midspan deflection by
+tens of per cent after a few ms (tests/README.md).
+
 Run from the repository root with a venv holding numpy and scipy
 (python3 -m venv .venv && .venv/bin/pip install numpy scipy):
     .venv/bin/python tests/data/slider_crank_reference.py
