@@ -51,6 +51,7 @@ mod run_panic;
 mod runner_pacing;
 mod servo;
 mod shape_integrals;
+mod slider_crank_flexible;
 mod tf_tree;
 mod topics;
 mod topics_tube;
