@@ -113,13 +113,18 @@ fn hot_path(c: &mut Criterion) {
         let Simulation {
             model, state, ws, ..
         } = &mut sim;
+        let flexdyn::sim::State {
+            dynamics: state,
+            lagged_loads: lagged,
+            ..
+        } = state;
         let stab = Stabilization::None;
-        forward(model, state, &stab, ws).expect("forward");
+        forward(model, state, lagged, &stab, ws).expect("forward");
 
         group.bench_function(format!("mass_and_forces/{name}"), |b| {
             b.iter(|| {
                 update_kinematics_and_mass(model, state, ws).expect("mass");
-                generalized_forces(model, state.t, ws);
+                generalized_forces(model, state.t, lagged, ws);
             })
         });
         group.bench_function(format!("constraints/{name}"), |b| {
@@ -142,7 +147,7 @@ fn hot_path(c: &mut Criterion) {
             })
         });
         group.bench_function(format!("forward/{name}"), |b| {
-            b.iter(|| forward(model, state, &stab, ws).expect("forward"))
+            b.iter(|| forward(model, state, lagged, &stab, ws).expect("forward"))
         });
     }
     group.finish();

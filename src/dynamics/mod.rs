@@ -34,6 +34,7 @@ use nalgebra::{DVector, Vector3};
 use crate::model::{DriveKind, Effect, JointKind, Model};
 
 use constraints::evaluate_constraints;
+use geometric_stiffening::LaggedLoads;
 use joint_coordinates::{joint_coordinate, parent_axis};
 use kinematics::{frame_kinematics, update_body_kinematics};
 use mass_matrix::body_mass_matrix;
@@ -81,7 +82,8 @@ pub fn update_kinematics_and_mass(
 }
 
 /// Stage 3: generalized forces f of every effect the scene lists.
-pub fn generalized_forces(model: &Model, t: f64, ws: &mut Workspace) {
+/// `lagged`: v̇ and λ of the previous evaluation (`geometric_stiffening`).
+pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut Workspace) {
     ws.force.as_mut_slice().fill(0.0);
     let effects = model.effects;
     for (b, body) in model.bodies.iter().enumerate() {
@@ -105,7 +107,7 @@ pub fn generalized_forces(model: &Model, t: f64, ws: &mut Workspace) {
             layout: &ws.layout,
             bodies: &ws.bodies,
             blocks: &ws.blocks,
-            lagged: &ws.lagged_loads,
+            lagged,
             gravity: effects.contains(Effect::Gravity).then_some(&model.gravity),
             springs: effects.contains(Effect::Springs),
         };
@@ -279,15 +281,21 @@ pub fn update_kinematics_and_constraints(
 }
 
 /// The right-hand side of the equations of motion at `state`: fills
-/// `ws.vdot` (v̇) and `ws.lambda` (λ) from
-///   [M Gᵀ; G 0][v̇; λ] = [f; γ − 2α ġ − β² g]   (Baumgarte terms if chosen).
+///   `ws.vdot` (v̇) and `ws.lambda` (λ) from
+///   [M Gᵀ; G 0][v̇; λ] = [f; γ − 2α ġ − β² g]   (Baumgarte terms if chosen),
+/// and keeps them in `lagged` for the next evaluation (`geometric_stiffening`).
 pub fn forward(
     model: &Model,
     state: &State,
+    lagged: &mut LaggedLoads,
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
-    evaluate(model, state, stabilization, ws, true)
+    evaluate(model, state, lagged, stabilization, ws)?;
+    if model.effects.contains(Effect::GeometricStiffening) {
+        lagged.record(&ws.vdot, &ws.lambda);
+    }
+    Ok(())
 }
 
 /// v̇ only (`ws.vdot`; λ is not computed) at `state`: by the articulated-body
@@ -298,45 +306,47 @@ pub fn forward(
 pub fn forward_accelerations(
     model: &Model,
     state: &State,
+    lagged: &mut LaggedLoads,
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
     let baumgarte = matches!(stabilization, Stabilization::Baumgarte { .. });
     let Some(mut tree) = ws.articulated.take().filter(|_| !baumgarte) else {
-        return forward(model, state, stabilization, ws);
+        return forward(model, state, lagged, stabilization, ws);
     };
     ws.evaluations += 1;
     let result = update_kinematics_and_mass(model, state, ws);
     if result.is_ok() {
-        generalized_forces(model, state.t, ws);
+        generalized_forces(model, state.t, lagged, ws);
         tree.accelerations(model, ws);
     }
     ws.articulated = Some(tree);
     result
 }
 
-/// `forward` for an observer (snapshots): the same evaluation, but it does
-/// not feed the lagged loads of `geometric_stiffening`, so that when and how
-/// often a run is observed does not change its trajectory.
+/// `forward` for an observer (snapshots): the same evaluation, but it only
+/// reads the lagged loads of `geometric_stiffening` (a shared borrow), so
+/// that when and how often a run is observed does not change its trajectory.
 pub fn forward_observing(
     model: &Model,
     state: &State,
+    lagged: &LaggedLoads,
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
-    evaluate(model, state, stabilization, ws, false)
+    evaluate(model, state, lagged, stabilization, ws)
 }
 
 fn evaluate(
     model: &Model,
     state: &State,
+    lagged: &LaggedLoads,
     stabilization: &Stabilization,
     ws: &mut Workspace,
-    feeds_lagged_loads: bool,
 ) -> Result<(), DynamicsError> {
     ws.evaluations += 1;
     update_kinematics_and_constraints(model, state, ws)?;
-    generalized_forces(model, state.t, ws);
+    generalized_forces(model, state.t, lagged, ws);
     saddle_point::factor_schur_at(ws, state);
     // With M = (T L)(T L)ᵀ and Z = L⁻¹ Tᵀ Gᵀ: w = L⁻¹ Tᵀ f,
     // r = G M⁻¹ f − γ̂ = Zᵀ w − γ̂, S λ = r, v̇ = T L⁻ᵀ (w − Z λ).
@@ -355,9 +365,6 @@ fn evaluate(
     saddle_point::apply_l_inv_t(ws, &mut w);
     ws.vdot = w;
     ws.lambda = rhs;
-    if feeds_lagged_loads && model.effects.contains(Effect::GeometricStiffening) {
-        ws.lagged_loads.record(&ws.vdot, &ws.lambda);
-    }
     Ok(())
 }
 

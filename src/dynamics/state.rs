@@ -1,10 +1,12 @@
-//! The mutable state of a simulation: time, positions, velocities.
+//! The point of the motion: time, positions, velocities.
 
 use nalgebra::{DVector, Quaternion, UnitQuaternion, Vector3};
 
 use super::Layout;
 
-/// Everything that evolves in time (and nothing else: scratch lives in `Workspace`).
+/// The time and the generalized coordinates of the motion; with the
+/// friction modes, the lagged loads and the integrator's history it makes
+/// up the whole state of a run, `sim::State` (scratch lives in `Workspace`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     /// Simulation time, s.

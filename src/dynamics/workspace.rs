@@ -9,7 +9,6 @@ use crate::model::{Drive, DriveKind, Effect, JointKind, Model, Profile};
 use super::articulated_body::ArticulatedTree;
 use super::constraints::{axis_basis, ConstraintBlock, ConstraintValues};
 use super::friction::FrictionMode;
-use super::geometric_stiffening::LaggedLoads;
 use super::kinematics::BodyKinematics;
 use super::kkt::EnvelopeLdl;
 use super::mass_matrix::{body_mass_matrix, mass_matrix_varies, BodyMassFactor, DeformedInertia};
@@ -116,8 +115,6 @@ pub struct Workspace {
     pub vdot: DVector<f64>,
     /// Lagrange multipliers λ.
     pub lambda: DVector<f64>,
-    /// v̇ and λ of the previous evaluation (`geometric_stiffening`).
-    pub lagged_loads: LaggedLoads,
     /// Evaluations in which a dependent constraint equation was dropped.
     pub rank_deficient_evaluations: u64,
     /// Dependent equations dropped in the last rank-deficient evaluation.
@@ -256,7 +253,6 @@ impl Workspace {
             force: DVector::zeros(nv),
             vdot: DVector::zeros(nv),
             lambda: DVector::zeros(m),
-            lagged_loads: LaggedLoads::new(nv, m),
             rank_deficient_evaluations: 0,
             dependent_equations: 0,
             evaluations: 0,

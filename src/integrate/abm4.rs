@@ -11,12 +11,14 @@
 
 use nalgebra::DVector;
 
+use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::{Stabilization, State, Workspace};
 use crate::model::Model;
 
 use super::explicit_rk::{ButcherTableau, ExplicitRungeKutta};
 use super::{derivative, IntegrateError, Integrator, IntegratorCounters};
 
+#[derive(Clone)]
 pub struct Abm4 {
     /// f_n, f_{n−1}, f_{n−2}, f_{n−3} (newest first), as (q̇, v̇).
     history_q: [DVector<f64>; 4],
@@ -55,6 +57,7 @@ impl Integrator for Abm4 {
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
+        lagged: &mut LaggedLoads,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
@@ -62,11 +65,13 @@ impl Integrator for Abm4 {
         self.history_q.rotate_right(1);
         self.history_v.rotate_right(1);
         let (hq, hv) = (&mut self.history_q[0], &mut self.history_v[0]);
-        derivative(model, stabilization, state, ws, hq, hv)?;
+        derivative(model, stabilization, state, lagged, ws, hq, hv)?;
         self.filled = (self.filled + 1).min(4);
         self.counters.accepted += 1;
         if self.filled < 4 {
-            return self.starter.step(model, stabilization, state, ws, h);
+            return self
+                .starter
+                .step(model, stabilization, state, lagged, ws, h);
         }
         let (fq, fv) = (&self.history_q, &self.history_v);
         let p = &mut self.predicted;
@@ -81,6 +86,7 @@ impl Integrator for Abm4 {
             model,
             stabilization,
             &self.predicted,
+            lagged,
             ws,
             &mut self.fq,
             &mut self.fv,
@@ -94,6 +100,10 @@ impl Integrator for Abm4 {
         state.t += h;
         state.normalize_quaternions(&ws.layout);
         Ok(())
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Integrator> {
+        Box::new(self.clone())
     }
 
     fn name(&self) -> &'static str {

@@ -6,6 +6,7 @@
 
 use nalgebra::DVector;
 
+use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::{Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -42,6 +43,7 @@ impl ButcherTableau {
     }
 }
 
+#[derive(Clone)]
 pub struct ExplicitRungeKutta {
     name: &'static str,
     tableau: ButcherTableau,
@@ -73,6 +75,7 @@ impl Integrator for ExplicitRungeKutta {
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
+        lagged: &mut LaggedLoads,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
@@ -91,6 +94,7 @@ impl Integrator for ExplicitRungeKutta {
                 model,
                 stabilization,
                 &self.stage,
+                lagged,
                 ws,
                 &mut self.kq[i],
                 &mut self.kv[i],
@@ -103,6 +107,10 @@ impl Integrator for ExplicitRungeKutta {
         state.t += h;
         state.normalize_quaternions(&ws.layout);
         Ok(())
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Integrator> {
+        Box::new(self.clone())
     }
 
     fn name(&self) -> &'static str {

@@ -20,6 +20,7 @@ pub use generalized_alpha::GeneralizedAlpha;
 
 use nalgebra::DVector;
 
+use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::{forward_accelerations, position_rates, Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -75,16 +76,27 @@ impl Method {
 
 /// One integration method behind one interface (fixed-step, adaptive,
 /// multistep and implicit methods share it).
+///
+/// An integrator carries its step history (ABM4's past derivatives,
+/// dopri5's last step, continuous extension and step-size controller,
+/// generalized-α's a, v̇, λ and iteration matrix) and its counters: it is
+/// part of `sim::State`, and a clone (`boxed_clone`) continues exactly as
+/// the original would.
 pub trait Integrator {
-    /// Advance `state` by h (the method may take smaller internal steps).
+    /// Advance `state` by h (the method may take smaller internal steps);
+    /// every evaluation feeds `lagged` (`geometric_stiffening`).
     fn step(
         &mut self,
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
+        lagged: &mut LaggedLoads,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError>;
+
+    /// A copy with the same history (a snapshot of the run).
+    fn boxed_clone(&self) -> Box<dyn Integrator>;
 
     fn name(&self) -> &'static str;
 
@@ -101,6 +113,18 @@ pub trait Integrator {
     /// extend past it) restart from the returned state so that the new
     /// input acts from now on; the others need nothing.
     fn inputs_changed(&mut self) {}
+}
+
+impl Clone for Box<dyn Integrator> {
+    fn clone(&self) -> Self {
+        self.boxed_clone()
+    }
+}
+
+impl std::fmt::Debug for dyn Integrator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// Internal step statistics of an integrator.
@@ -156,11 +180,12 @@ pub fn derivative(
     model: &Model,
     stabilization: &Stabilization,
     state: &State,
+    lagged: &mut LaggedLoads,
     ws: &mut Workspace,
     qdot: &mut DVector<f64>,
     vdot: &mut DVector<f64>,
 ) -> Result<(), IntegrateError> {
-    forward_accelerations(model, state, stabilization, ws)?;
+    forward_accelerations(model, state, lagged, stabilization, ws)?;
     position_rates(&ws.layout, &state.q, &state.v, qdot);
     vdot.copy_from(&ws.vdot);
     Ok(())

@@ -16,18 +16,19 @@
 
 use crate::dynamics::friction::FrictionMode;
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
-use crate::dynamics::{forward, update_kinematics_and_mass, Stabilization, State, Workspace};
+use crate::dynamics::{forward, update_kinematics_and_mass, Stabilization, Workspace};
 use crate::integrate::projection::project_velocities;
 use crate::model::Model;
 
-use super::SimError;
+use super::{SimError, State};
 
 /// A joint rate this small at the start counts as at rest (rad/s or m/s):
 /// the initial velocity projection leaves round-off of ~1e-16. (Before the
 /// first classification every friction joint is `Slip` with direction 0.)
 const AT_REST: f64 = 1e-12;
 
-/// Switch modes at the current state; `Ok(true)` when any mode changed (the
+/// Switch modes at the current state (`state.friction`, handed to the
+/// workspace's blocks too); `Ok(true)` when any mode changed (the
 /// right-hand side is then discontinuous: multistep methods restart).
 pub fn update_modes(
     model: &Model,
@@ -37,6 +38,20 @@ pub fn update_modes(
     if ws.friction_blocks.is_empty() {
         return Ok(false);
     }
+    state.load_friction(ws);
+    let changed = switch(model, state, ws);
+    for (mode, blk) in state.friction.iter_mut().zip(&ws.blocks) {
+        *mode = blk.friction;
+    }
+    changed
+}
+
+fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, SimError> {
+    let State {
+        dynamics: state,
+        lagged_loads,
+        ..
+    } = state;
     update_kinematics_and_mass(model, state, ws)?;
     let mut changed = false;
     let mut stopped = false;
@@ -74,7 +89,7 @@ pub fn update_modes(
         return Ok(changed);
     }
     // The holding efforts at this state.
-    forward(model, state, &Stabilization::None, ws)?;
+    forward(model, state, lagged_loads, &Stabilization::None, ws)?;
     for k in 0..ws.friction_blocks.len() {
         let i = ws.friction_blocks[k];
         let blk = &ws.blocks[i];

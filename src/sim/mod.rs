@@ -9,6 +9,7 @@ mod friction;
 mod initial;
 mod joint_tracking;
 mod snapshot;
+mod state;
 
 pub use controls::Controls;
 pub use divergence::{stability_estimate, StabilityEstimate};
@@ -17,16 +18,17 @@ pub use initial::{assemble_initial_state, InitialConditions};
 use joint_tracking::JointTracking;
 pub use joint_tracking::LimitExcursion;
 pub use snapshot::{snapshot, DeformationSample, JointSample, LinkPose, ResidualSample, Snapshot};
+pub use state::State;
 
 use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
-use crate::dynamics::friction::FrictionMode;
+use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::{
     forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
-    update_kinematics_and_mass, DynamicsError, Stabilization, State, Workspace,
+    update_kinematics_and_mass, DynamicsError, Stabilization, Workspace,
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions, project_tree};
-use crate::integrate::{integrator_for, Integrator, Method};
+use crate::integrate::{integrator_for, Method};
 use crate::model::Model;
 
 /// Resolved solver settings (scene `solver`).
@@ -71,19 +73,18 @@ pub struct RankDeficiency {
 pub struct Simulation {
     pub model: Model,
     pub config: SolverConfig,
+    /// Everything that evolves (a clone is a snapshot: see `State`).
     pub state: State,
     pub ws: Workspace,
     pub stats: RunStats,
-    integrator: Box<dyn Integrator>,
-    /// Joint coordinates followed over the run (unwrapped angles).
+    /// Joint coordinates followed over the run (unwrapped angles, for the
+    /// outputs; the trajectory does not depend on them).
     joints: JointTracking,
     /// The state the run started from (for reset).
     initial_state: State,
     /// ω_max of the jointed system at the initial state, rad/s
     /// (`dynamics::frequency`).
     highest_frequency: Option<f64>,
-    /// The friction modes at the start (for reset).
-    initial_friction: Vec<Option<FrictionMode>>,
 }
 
 /// Why a run stopped early: the message says when, which quantity and the likely cause.
@@ -102,14 +103,22 @@ impl Simulation {
         config: SolverConfig,
         initial: &InitialConditions,
     ) -> Result<Self, SimError> {
-        let state = assemble_initial_state(&model, initial)?;
+        let dynamics = assemble_initial_state(&model, initial)?;
         let mut ws = Workspace::new(&model);
-        let mut state = state;
+        // The integrator's buffers take only their sizes from here; its
+        // history starts at the first step.
+        let integrator = integrator_for(config.method, &dynamics, &ws);
+        let mut state = State {
+            lagged_loads: LaggedLoads::new(dynamics.v.len(), ws.lambda.len()),
+            dynamics,
+            steps: 0,
+            friction: ws.blocks.iter().map(|b| b.friction).collect(),
+            integrator,
+        };
         friction::update_modes(&model, &mut state, &mut ws)?;
-        let highest_frequency = highest_frequency(&model, &state, &mut ws)?;
-        let integrator = integrator_for(config.method, &state, &ws);
-        update_kinematics_and_mass(&model, &state, &mut ws)?;
-        let e0 = energy(&model, &state, &ws).total();
+        let highest_frequency = highest_frequency(&model, &state.dynamics, &mut ws)?;
+        update_kinematics_and_mass(&model, &state.dynamics, &mut ws)?;
+        let e0 = energy(&model, &state.dynamics, &ws).total();
         let nflex = model.bodies.iter().filter(|b| b.flexible.is_some()).count();
         let joints = JointTracking::new(&model, &ws, initial);
         let mut sim = Simulation {
@@ -126,12 +135,10 @@ impl Simulation {
             },
             initial_state: state.clone(),
             highest_frequency,
-            initial_friction: ws.blocks.iter().map(|b| b.friction).collect(),
             model,
             config,
             state,
             ws,
-            integrator,
             joints,
         };
         let e = sim.monitor(false)?;
@@ -140,7 +147,9 @@ impl Simulation {
         }
         sim.observe(&Controls::NONE).map_err(SimError::Diverged)?;
         sim.note_rank_deficiency();
-        sim.ws.lagged_loads.clear();
+        // Observing reads the lagged loads and the initial evaluations may
+        // have fed them: the run starts from none, as `initial_state` has.
+        sim.state.lagged_loads.clear();
         Ok(sim)
     }
 
@@ -162,21 +171,24 @@ impl Simulation {
 
     /// Internal step statistics of the integrator (adaptive methods).
     pub fn integrator_counters(&self) -> crate::integrate::IntegratorCounters {
-        self.integrator.counters()
+        self.state.integrator.counters()
     }
 
     pub fn time(&self) -> f64 {
-        self.state.t
+        self.state.dynamics.t
+    }
+
+    /// Continue from `snapshot` (a clone of `state` taken earlier in this
+    /// run): the run then repeats bit for bit what followed it. The
+    /// statistics go on from where they are, except the step count.
+    pub fn restore(&mut self, snapshot: &State) {
+        self.state = snapshot.clone();
+        self.stats.steps = self.state.steps;
     }
 
     /// Back to the assembled initial state (statistics restart too).
     pub fn reset(&mut self) {
         self.state = self.initial_state.clone();
-        for (blk, mode) in self.ws.blocks.iter_mut().zip(&self.initial_friction) {
-            blk.friction = *mode;
-        }
-        self.integrator.restart();
-        self.ws.lagged_loads.clear();
         self.stats.steps = 0;
         self.stats.residual_position_max = 0.0;
         self.stats.residual_velocity_max = 0.0;
@@ -195,7 +207,7 @@ impl Simulation {
             let set = controls.setpoint(joint);
             if *held != set {
                 *held = set;
-                self.integrator.inputs_changed();
+                self.state.integrator.inputs_changed();
             }
         }
     }
@@ -205,25 +217,31 @@ impl Simulation {
         self.apply_controls(controls);
         let h = self.config.step;
         let stab = self.config.stabilization;
-        let t0 = self.initial_state.t;
-        let steps = self.stats.steps + 1;
+        let t0 = self.initial_state.dynamics.t;
+        let steps = self.state.steps + 1;
         // Whether the workspace holds the kinematics, mass matrices and
         // constraint values (g, G, ġ; not γ) of the final state, so that
         // monitoring need not evaluate them again.
         let mut evaluated = false;
-        let result = self
-            .integrator
-            .step(&self.model, &stab, &mut self.state, &mut self.ws, h)
+        self.state.load_friction(&mut self.ws);
+        let State {
+            dynamics,
+            lagged_loads,
+            integrator,
+            ..
+        } = &mut self.state;
+        let result = integrator
+            .step(&self.model, &stab, dynamics, lagged_loads, &mut self.ws, h)
             .map(|()| {
                 // t = t₀ + n h, free of accumulated round-off.
-                self.state.t = t0 + steps as f64 * h;
+                dynamics.t = t0 + steps as f64 * h;
             })
             .and_then(|()| match stab {
                 Stabilization::Projection {
                     tolerance,
                     max_iterations,
                 } => {
-                    let (model, state, ws) = (&self.model, &mut self.state, &mut self.ws);
+                    let (model, state, ws) = (&self.model, &mut *dynamics, &mut self.ws);
                     let r = if ws.articulated.is_some() {
                         project_tree(model, state, ws, tolerance, max_iterations)?
                     } else {
@@ -241,7 +259,8 @@ impl Simulation {
                 }
                 _ => Ok(()),
             });
-        self.stats.steps += 1;
+        self.state.steps += 1;
+        self.stats.steps = self.state.steps;
         if let Err(message) = result {
             return Err(self.divergence(message));
         }
@@ -250,14 +269,15 @@ impl Simulation {
             evaluated = false;
         }
         match friction::update_modes(&self.model, &mut self.state, &mut self.ws) {
-            Ok(true) => self.integrator.restart(),
+            Ok(true) => self.state.integrator.restart(),
             Ok(false) => {}
             Err(message) => return Err(self.divergence(message)),
         }
-        if let Some(message) = divergence::check_state(&self.model, &self.state, &self.ws.layout) {
+        let state = &self.state.dynamics;
+        if let Some(message) = divergence::check_state(&self.model, state, &self.ws.layout) {
             return Err(self.divergence(message));
         }
-        if let Some(message) = divergence::check_motion(&self.model, &self.state, &self.ws.layout) {
+        if let Some(message) = divergence::check_motion(&self.model, state, &self.ws.layout) {
             return Err(self.divergence(message));
         }
         let e = match self.monitor(evaluated) {
@@ -281,12 +301,13 @@ impl Simulation {
                 || divergence::likely_cause(&self.model, &self.ws.commanded, self.config.step),
                 |e| e.message,
             );
+        let t = self.state.dynamics.t;
         Divergence {
-            time: self.state.t,
+            time: t,
             step: self.stats.steps,
             message: format!(
                 "at t = {:.6} s (step {}): {}; likely cause: {}",
-                self.state.t, self.stats.steps, what, cause
+                t, self.stats.steps, what, cause
             ),
         }
     }
@@ -300,7 +321,7 @@ impl Simulation {
         if !evaluated {
             // The saddle-point path reuses this evaluation in the next
             // step's first stage; the articulated-body path needs no G.
-            let (model, state, ws) = (&self.model, &self.state, &mut self.ws);
+            let (model, state, ws) = (&self.model, &self.state.dynamics, &mut self.ws);
             if ws.articulated.is_some() {
                 update_kinematics_and_constraint_values(model, state, ws)?;
             } else {
@@ -311,13 +332,13 @@ impl Simulation {
         self.joints.update(
             &self.model,
             &self.ws,
-            self.state.t,
+            self.state.dynamics.t,
             &mut self.stats.limit_excursions,
         );
         let c = &self.ws.constraints;
         self.stats.residual_position_max = self.stats.residual_position_max.max(c.g.amax());
         self.stats.residual_velocity_max = self.stats.residual_velocity_max.max(c.gdot.amax());
-        let e = energy(&self.model, &self.state, &self.ws).total();
+        let e = energy(&self.model, &self.state.dynamics, &self.ws).total();
         self.stats.energy_max_drift = self
             .stats
             .energy_max_drift
@@ -336,7 +357,7 @@ impl Simulation {
     fn note_rank_deficiency(&mut self) {
         if self.stats.rank_deficiency.is_none() && self.ws.rank_deficient_evaluations > 0 {
             self.stats.rank_deficiency = Some(RankDeficiency {
-                time: self.state.t,
+                time: self.state.dynamics.t,
                 step: self.stats.steps,
                 dependent: self.ws.dependent_equations,
             });
@@ -352,10 +373,19 @@ impl Simulation {
             Stabilization::Projection { .. } => Stabilization::None,
             s => s,
         };
-        if let Err(m) = forward_observing(&self.model, &self.state, &stab, &mut self.ws) {
+        self.state.load_friction(&mut self.ws);
+        let state = &self.state;
+        let observed = forward_observing(
+            &self.model,
+            &state.dynamics,
+            &state.lagged_loads,
+            &stab,
+            &mut self.ws,
+        );
+        if let Err(m) = observed {
             return Err(self.divergence(m));
         }
-        let mut snap = snapshot(&self.model, &self.state, &self.ws);
+        let mut snap = snapshot(&self.model, &self.state.dynamics, &self.ws);
         self.joints.unwrap(&self.model, &mut snap);
         Ok(snap)
     }

@@ -120,10 +120,25 @@ fn largest_difference(model: Model, rates: &[(usize, f64)]) -> f64 {
         for _ in 0..50 {
             sim.step(&Controls::NONE).expect("no divergence");
         }
-        forward(&sim.model, &sim.state, &Stabilization::None, &mut sim.ws).expect("saddle point");
+        let s = &mut sim.state;
+        let none = Stabilization::None;
+        forward(
+            &sim.model,
+            &s.dynamics,
+            &mut s.lagged_loads,
+            &none,
+            &mut sim.ws,
+        )
+        .expect("saddle point");
         let saddle = sim.ws.vdot.clone();
-        forward_accelerations(&sim.model, &sim.state, &Stabilization::None, &mut sim.ws)
-            .expect("tree");
+        forward_accelerations(
+            &sim.model,
+            &s.dynamics,
+            &mut s.lagged_loads,
+            &none,
+            &mut sim.ws,
+        )
+        .expect("tree");
         let scale = saddle.amax().max(1.0);
         worst = worst.max((&sim.ws.vdot - &saddle).amax() / scale);
     }
@@ -186,19 +201,19 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
         sim.step(&Controls::NONE).expect("no divergence");
     }
     // Off the tangent space by up to 0.1 (m/s, rad/s) in every coordinate.
-    for (i, v) in sim.state.v.iter_mut().enumerate() {
+    for (i, v) in sim.state.dynamics.v.iter_mut().enumerate() {
         *v += 0.1 * ((i as f64 * 1.7).sin());
     }
-    let mut saddle = sim.state.clone();
+    let mut saddle = sim.state.dynamics.clone();
     project_velocities(&sim.model, &mut saddle, &mut sim.ws).expect("saddle-point projection");
-    let mut tree_v = sim.state.v.clone();
-    update_kinematics_and_mass(&sim.model, &sim.state, &mut sim.ws).expect("kinematics");
+    let mut tree_v = sim.state.dynamics.v.clone();
+    update_kinematics_and_mass(&sim.model, &sim.state.dynamics, &mut sim.ws).expect("kinematics");
     let mut tree = sim.ws.articulated.take().expect("tree");
     tree.project_velocities(&sim.model, &sim.ws, &mut tree_v);
     let d = (&tree_v - &saddle.v).amax() / saddle.v.amax();
     assert!(d < 1e-12, "velocity projections differ by {d:.2e}");
     assert!(
-        (&tree_v - &sim.state.v).amax() > 1e-3,
+        (&tree_v - &sim.state.dynamics.v).amax() > 1e-3,
         "the projection moved v"
     );
 }

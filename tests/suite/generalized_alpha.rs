@@ -74,7 +74,7 @@ fn generalized_alpha_is_second_order() {
 
 /// Energy of the flexible pendulum's current state, J.
 fn energy(sim: &Simulation) -> f64 {
-    flexdyn::dynamics::energy::energy(&sim.model, &sim.state, &sim.ws).total()
+    flexdyn::dynamics::energy::energy(&sim.model, &sim.state.dynamics, &sim.ws).total()
 }
 
 /// The steel flexible pendulum with E × 10 and 8 clamped modes (52.8, 331,
@@ -222,11 +222,12 @@ fn newton_failure_is_a_clear_error() {
     assert!(!d.message.contains("NaN"), "{}", d.message);
     assert!(sim
         .state
+        .dynamics
         .q
         .iter()
-        .chain(sim.state.v.iter())
+        .chain(sim.state.dynamics.v.iter())
         .all(|x| x.is_finite()));
-    assert_eq!(sim.state.t, 0.0);
+    assert_eq!(sim.state.dynamics.t, 0.0);
 }
 
 /// Baumgarte terms have no meaning for the index-3 formulation: the scene

@@ -50,5 +50,6 @@ mod run_panic;
 mod runner_pacing;
 mod servo;
 mod shape_integrals;
+mod state_snapshot;
 mod tf_tree;
 mod topics;

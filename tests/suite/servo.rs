@@ -153,7 +153,7 @@ fn driven(bad: bool) -> Vec<[u64; 3]> {
             send(&mut table, &["pivot"], &[], &[], &[1.0]);
             send(&mut table, &["pivot"], &[0.1], &[], &[1e6]);
         }
-        inputs.poll(sim.state.t, &mut controls);
+        inputs.poll(sim.state.dynamics.t, &mut controls);
         if n % 10 == 0 {
             let snap = sim.observe(&controls).unwrap();
             let j = &snap.joints[0];
@@ -193,7 +193,7 @@ fn after_one_command(extra: &str, fields: (&[f64], &[f64], &[f64]), steps: u64) 
     };
     table.accept(message, &mut lock(&requests));
     for _ in 0..steps {
-        inputs.poll(sim.state.t, &mut controls);
+        inputs.poll(sim.state.dynamics.t, &mut controls);
         sim.step(&controls).unwrap();
     }
     let snap = sim.observe(&controls).unwrap();

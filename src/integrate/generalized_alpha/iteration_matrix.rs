@@ -35,6 +35,7 @@ use crate::dynamics::saddle_point::{add_y_times, factor_schur, yt_times};
 use crate::dynamics::Workspace;
 use crate::model::{Effect, Model};
 
+#[derive(Clone)]
 pub struct IterationMatrix {
     /// Ĥ̄ per body (body-frame translational part, as M̄).
     h_body: Vec<DMatrix<f64>>,

@@ -33,6 +33,7 @@ use parameters::Parameters;
 
 use nalgebra::DVector;
 
+use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::saddle_point::{add_gt_times, mass_times};
 use crate::dynamics::{
     forward, generalized_forces, update_constraints, update_kinematics_and_mass, DynamicsError,
@@ -75,6 +76,7 @@ struct NewtonFailure {
     reason: NewtonReason,
 }
 
+#[derive(Clone)]
 pub struct GeneralizedAlpha {
     rho_infinity: f64,
     params: Parameters,
@@ -130,9 +132,10 @@ impl GeneralizedAlpha {
         &mut self,
         model: &Model,
         state: &State,
+        lagged: &mut LaggedLoads,
         ws: &mut Workspace,
     ) -> Result<(), DynamicsError> {
-        forward(model, state, &Stabilization::None, ws)?;
+        forward(model, state, lagged, &Stabilization::None, ws)?;
         self.vdot.copy_from(&ws.vdot);
         self.a.copy_from(&ws.vdot);
         self.lambda.copy_from(&ws.lambda);
@@ -166,15 +169,16 @@ impl GeneralizedAlpha {
     }
 
     /// One Newton attempt from the predictor; `fresh`: factorise the
-    /// iteration matrix at the first iterate. Returns the largest
+    /// iteration matrix at the first iterate; the step h ends at t_new.
+    /// Returns the largest
     /// contraction rate observed.
     fn newton(
         &mut self,
         model: &Model,
         state: &mut State,
+        lagged: &LaggedLoads,
         ws: &mut Workspace,
-        h: f64,
-        t_new: f64,
+        (h, t_new): (f64, f64),
         fresh: bool,
     ) -> Result<f64, NewtonFailure> {
         let (bp, gp) = (self.params.beta_prime(h), self.params.gamma_prime(h));
@@ -205,7 +209,7 @@ impl GeneralizedAlpha {
             if let Err(e) = update_kinematics_and_mass(model, state, ws) {
                 return Err(failure(k, ws, &self.residual, e.into()));
             }
-            generalized_forces(model, t_new, ws);
+            generalized_forces(model, t_new, lagged, ws);
             update_constraints(model, t_new, ws);
             // r_q = M v̇ + Gᵀλ − f
             mass_times(ws, &self.vdot_new, &mut self.residual);
@@ -307,18 +311,19 @@ impl Integrator for GeneralizedAlpha {
         model: &Model,
         _stabilization: &Stabilization,
         state: &mut State,
+        lagged: &mut LaggedLoads,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
         if !self.started {
-            self.start(model, state, ws)?;
+            self.start(model, state, lagged, ws)?;
         }
         let t_start = state.t;
         self.q_start.copy_from(&state.q);
         self.v_start.copy_from(&state.v);
         let mut fresh = self.stale || self.matrix.step != h;
         let slowest = loop {
-            match self.newton(model, state, ws, h, t_start + h, fresh) {
+            match self.newton(model, state, lagged, ws, (h, t_start + h), fresh) {
                 Ok(slowest) => break slowest,
                 Err(_) if !fresh => {
                     self.counters.rejected += 1;
@@ -354,11 +359,15 @@ impl Integrator for GeneralizedAlpha {
         if model.effects.contains(Effect::GeometricStiffening) {
             // The Newton iterations do not call `forward`: the lagged loads
             // of the next step are those of this converged one.
-            ws.lagged_loads.record(&self.vdot, &self.lambda);
+            lagged.record(&self.vdot, &self.lambda);
         }
         self.counters.accepted += 1;
         self.counters.smallest_step = self.counters.smallest_step.min(h);
         Ok(())
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Integrator> {
+        Box::new(self.clone())
     }
 
     fn name(&self) -> &'static str {
