@@ -78,16 +78,25 @@ fn friction_pendulum_reruns_from_a_snapshot() {
     }
 }
 
-/// Geometric stiffening reads the lagged loads of the previous evaluation;
-/// generalized-α reuses its iteration matrix across steps, ABM4 its past
-/// derivatives, dopri5 its last step and step size.
+/// Geometric stiffening reads the lagged loads of the previous evaluation
+/// (the flexible two-link arm: the elbow's reaction on the upper arm, the
+/// forearm's origin acceleration); generalized-α reuses its iteration
+/// matrix across steps, ABM4 its past derivatives, dopri5 its last step and
+/// step size.
 #[test]
-fn stiffened_beam_reruns_from_a_snapshot() {
+fn stiffened_arm_reruns_from_a_snapshot() {
+    let effects = "effects=[gravity, elasticity, deformation_inertia, geometric_stiffening]";
     for integrator in ["generalized_alpha", "abm4", "dopri5"] {
         let set = format!("solver.integrator={integrator}");
-        let sim = rerun("spin_up_beam", &[&set, "solver.step=1.0e-3"], 1000, 1200);
+        // Below ABM4's stability limit 1.2/ω_max ≈ 9.9e-5 s on this arm.
+        let sim = rerun(
+            "two_link_arm",
+            &[&set, effects, "solver.step=5.0e-5"],
+            300,
+            600,
+        );
         assert!(
-            sim.state.lagged_loads.vdot.amax() > 0.0,
+            sim.state.lagged_loads.lambda.amax() > 0.0,
             "{integrator}: the lagged loads are in use"
         );
     }

@@ -170,8 +170,7 @@ impl GeneralizedAlpha {
 
     /// One Newton attempt from the predictor; `fresh`: factorise the
     /// iteration matrix at the first iterate; the step h ends at t_new.
-    /// Returns the largest
-    /// contraction rate observed.
+    /// Returns the largest contraction rate observed.
     fn newton(
         &mut self,
         model: &Model,
