@@ -291,7 +291,7 @@ fn a_flexible_rod_in_a_slider_crank_starts_with_the_rigid_loop_rates() {
         .expect("rod");
     let (o, nm) = (sim.ws.layout.v_offset[rod], sim.ws.layout.modes[rod]);
     assert_eq!(nm, 6);
-    let modal = sim.state.v.rows(o + 6, nm).amax();
+    let modal = sim.state.dynamics.v.rows(o + 6, nm).amax();
     assert!(modal == 0.0, "modal rates {modal:e}");
 
     // 1 ms (the crank turns 0.15 rad). The rod's transverse inertia load

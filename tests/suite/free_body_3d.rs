@@ -277,7 +277,7 @@ fn rigid_box_flips_like_eulers_equations() {
     let mut sign = 1.0;
     for w_ref in &reference[1..=10_000] {
         sim.step(&Controls::NONE).expect("no divergence");
-        let w = sim.state.v.fixed_rows::<3>(3).into_owned();
+        let w = sim.state.dynamics.v.fixed_rows::<3>(3).into_owned();
         error = error.max((w - w_ref).norm());
         if w.y * sign < 0.0 {
             flips += 1;
@@ -304,7 +304,7 @@ fn rigid_box_flips_like_eulers_equations() {
     );
     // The free body's centre moves at its initial velocity, to the
     // round-off of 10⁴ additions reaching 3 m (10⁴ · 2.2e-16 · 3 m ≈ 7e-12 m).
-    let x = sim.state.position(&sim.ws.layout, 0);
+    let x = sim.state.dynamics.position(&sim.ws.layout, 0);
     let dx = (x - Vector3::new(3.0, 0.0, 0.0)).norm();
     assert!(dx < 1e-11, "the centre is {dx:.2e} m off x = v t");
 }
@@ -337,20 +337,22 @@ fn slab_on_a_planar_joint_moves_as_a_free_body_in_the_plane() {
     )
     .expect("assembles");
     let layout = sim.ws.layout.clone();
-    let a0 = sim.state.orientation(&layout, 0);
+    let a0 = sim.state.dynamics.orientation(&layout, 0);
     let n = a0 * Vector3::z();
     assert!((n - Vector3::new(0.0, -(0.5f64).sin(), 0.5f64.cos())).norm() < 1e-15);
-    let c0 = sim.state.position(&layout, 0) + a0 * c_bar;
+    let c0 = sim.state.dynamics.position(&layout, 0) + a0 * c_bar;
     // v₀ in the plane, ω about n: the origin's velocity is v₀ + ω n × (c_origin − c).
     let omega = 2.0;
     let v0 = a0 * Vector3::new(0.4, -0.3, 0.0);
     let origin_velocity = v0 + (n * omega).cross(&-(a0 * c_bar));
     let o = layout.v_offset[0];
     sim.state
+        .dynamics
         .v
         .fixed_rows_mut::<3>(o)
         .copy_from(&origin_velocity);
     sim.state
+        .dynamics
         .v
         .fixed_rows_mut::<3>(o + 3)
         .copy_from(&(Vector3::z() * omega));
@@ -363,8 +365,8 @@ fn slab_on_a_planar_joint_moves_as_a_free_body_in_the_plane() {
             .max(snap.residuals.position_norm)
             .max(snap.residuals.velocity_norm);
         let t = k as f64 * h;
-        let a = sim.state.orientation(&layout, 0);
-        let c = sim.state.position(&layout, 0) + a * c_bar;
+        let a = sim.state.dynamics.orientation(&layout, 0);
+        let c = sim.state.dynamics.position(&layout, 0) + a * c_bar;
         let c_exact = c0 + v0 * t + g_p * (0.5 * t * t);
         dc = dc.max((c - c_exact).norm());
         let a_exact = UnitQuaternion::from_scaled_axis(n * (omega * t)) * a0;
@@ -495,7 +497,7 @@ fn stiff_free_beam_tumbles_like_a_rigid_body() {
             for _ in 0..10 {
                 sim.step(&Controls::NONE).expect("no divergence");
             }
-            let w = sim.state.v.fixed_rows::<3>(3).into_owned();
+            let w = sim.state.dynamics.v.fixed_rows::<3>(3).into_owned();
             error = error.max((w - w_ref).norm());
         }
         error

@@ -52,6 +52,7 @@ mod runner_pacing;
 mod servo;
 mod shape_integrals;
 mod slider_crank_flexible;
+mod state_snapshot;
 mod tf_tree;
 mod topics;
 mod topics_tube;
