@@ -86,6 +86,12 @@ pub struct Initial {
     pub floating: BTreeMap<String, FloatingInitial>,
 }
 
+/// Outer-fibre bending strain the tube markers draw fully red (0 is blue),
+/// when the scene gives none: 1e-4 (100 µm/m), so that a light arm sagging
+/// and swinging under gravity (the default scene reaches about 5e-5) shows
+/// its colours; the elastic limit of structural steel is about 1e-3.
+pub const DEFAULT_MARKER_STRAIN_SCALE: f64 = 1e-4;
+
 /// `ros`: the node and its pacing.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -111,7 +117,7 @@ impl Default for RosSettings {
             publish_rate: 100.0,
             realtime_factor: 1.0,
             frame_prefix: String::new(),
-            marker_strain_scale: crate::topics::DEFAULT_STRAIN_SCALE,
+            marker_strain_scale: DEFAULT_MARKER_STRAIN_SCALE,
         }
     }
 }

@@ -24,11 +24,9 @@ pub const TUBE_MARKER_NS: &str = "flexdyn/tubes";
 /// Points around a circular (or tube, or general) section.
 pub const CIRCLE_SEGMENTS: usize = 12;
 
-/// Outer-fibre bending strain drawn fully red (0 is blue), when the scene
-/// gives none: 1e-4 (100 µm/m), so that a light arm sagging and swinging
-/// under gravity (the default scene reaches about 5e-5) shows its colours;
-/// the elastic limit of structural steel is about 1e-3.
-pub const DEFAULT_STRAIN_SCALE: f64 = 1e-4;
+/// Outer-fibre bending strain drawn fully red when the scene gives none
+/// (a scene default, `ros.marker_strain_scale`).
+pub use crate::scene::DEFAULT_MARKER_STRAIN_SCALE as DEFAULT_STRAIN_SCALE;
 
 /// The outline of a beam section in beam-local (y, z), counter-clockwise
 /// about the beam axis x, and the outer-fibre strain of a curvature.
