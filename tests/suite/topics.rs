@@ -11,7 +11,7 @@ use flexdyn::sim::{Controls, Simulation};
 use flexdyn::topics::{self, Publication};
 use serde::de::DeserializeOwned;
 
-fn simulate(loaded: &Loaded, steps: usize) -> (Simulation, Snapshot) {
+pub(crate) fn simulate(loaded: &Loaded, steps: usize) -> (Simulation, Snapshot) {
     let config = loaded.scene.solver.config();
     let mut sim =
         Simulation::new(loaded.model.clone(), config, &loaded.initial_conditions()).unwrap();
@@ -23,7 +23,7 @@ fn simulate(loaded: &Loaded, steps: usize) -> (Simulation, Snapshot) {
     (sim, snap)
 }
 
-fn run_status() -> RunStatus {
+pub(crate) fn run_status() -> RunStatus {
     RunStatus {
         integrator: "rk4",
         stabilization: "projection",

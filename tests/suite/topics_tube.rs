@@ -5,26 +5,15 @@
 
 use std::path::Path;
 
-use flexdyn::load::{load_file, Loaded};
+use flexdyn::load::load_file;
 use flexdyn::model::{BeamAxis, BeamSpec, Material, ModalReference, ModesSpec, Section};
 use flexdyn::msgs::from_cdr;
 use flexdyn::msgs::visualization_msgs::{Marker, MarkerArray};
-use flexdyn::output::{Frame, RunState, RunStatus, Snapshot};
-use flexdyn::sim::{Controls, Simulation};
+use flexdyn::output::Frame;
 use flexdyn::topics::{self, LinkTube, Publication, Tubes};
 use nalgebra::{Point3, Vector3};
 
-fn simulate(loaded: &Loaded, steps: usize) -> (Simulation, Snapshot) {
-    let config = loaded.scene.solver.config();
-    let mut sim =
-        Simulation::new(loaded.model.clone(), config, &loaded.initial_conditions()).unwrap();
-    let controls = Controls::new(&sim.model);
-    for _ in 0..steps {
-        sim.step(&controls).unwrap();
-    }
-    let snap = sim.observe(&controls).unwrap();
-    (sim, snap)
-}
+use crate::topics::{run_status, simulate};
 
 fn point(p: &flexdyn::msgs::geometry_msgs::Point) -> Point3<f64> {
     Point3::new(p.x, p.y, p.z)
@@ -190,21 +179,7 @@ fn tube_vertices_sit_on_the_section_around_the_published_nodes() {
 fn publication_carries_centre_lines_then_tubes() {
     let loaded = load_file(Path::new("config/scenes/two_link_arm.yaml"), &[]).unwrap();
     let (sim, snap) = simulate(&loaded, 100);
-    let status = RunStatus {
-        integrator: "rk4",
-        stabilization: "projection",
-        step_size: 1e-4,
-        state: RunState::Running,
-        resets: 0,
-        realtime_factor_target: 1.0,
-        realtime_factor: 1.0,
-        step_wall_time: 1e-5,
-        deadline_misses: 0,
-        worst_lateness: 0.0,
-        ticks: 0,
-        sinks: vec![],
-        commands: None,
-    };
+    let status = run_status();
     let frame = Frame {
         snapshot: &snap,
         stats: &sim.stats,
@@ -268,21 +243,7 @@ fn strain_scale_comes_from_the_scene() {
     let loaded = load_file(path, &set("2.0e-5")).unwrap();
     assert_eq!(loaded.scene.ros.marker_strain_scale, 2.0e-5);
     let (sim, snap) = simulate(&loaded, 3000);
-    let status = RunStatus {
-        integrator: "rk4",
-        stabilization: "projection",
-        step_size: 1e-4,
-        state: RunState::Running,
-        resets: 0,
-        realtime_factor_target: 1.0,
-        realtime_factor: 1.0,
-        step_wall_time: 1e-5,
-        deadline_misses: 0,
-        worst_lateness: 0.0,
-        ticks: 0,
-        sinks: vec![],
-        commands: None,
-    };
+    let status = run_status();
     let frame = Frame {
         snapshot: &snap,
         stats: &sim.stats,
