@@ -161,13 +161,7 @@ fn a_rigid_four_bar_given_the_crank_rate_gets_the_analytic_rates_of_every_joint(
             sim.initial_warnings
         );
         let snap = sim.observe(&Controls::NONE).expect("observable");
-        let rate_of = |name: &str| {
-            snap.joints
-                .iter()
-                .find(|j| j.name == name)
-                .unwrap_or_else(|| panic!("joint {name}"))
-                .velocity
-        };
+        let rate_of = |name: &str| joint_rate(&snap, name);
         let theta2 = CRANK_ZERO + crank;
         let e = 1e-6;
         let d = |f: fn(f64) -> f64| (f(theta2 + e) - f(theta2 - e)) / (2.0 * e);
@@ -263,13 +257,7 @@ fn a_flexible_rod_in_a_slider_crank_starts_with_the_rigid_loop_rates() {
         sim.initial_warnings
     );
     let snap = sim.observe(&Controls::NONE).expect("observable");
-    let rate_of = |name: &str| {
-        snap.joints
-            .iter()
-            .find(|j| j.name == name)
-            .unwrap_or_else(|| panic!("joint {name}"))
-            .velocity
-    };
+    let rate_of = |name: &str| joint_rate(&snap, name);
     let phi_dot = -(l1 / l2) * omega;
     for (name, expected) in [
         ("crank_joint", omega),
@@ -318,4 +306,13 @@ fn a_flexible_rod_in_a_slider_crank_starts_with_the_rigid_loop_rates() {
     // The slider never passes L1 + L2 by more than the rod's axial
     // stretch (EA = 1.28e7 N against inertia loads of a few hundred N: < 1e-4 m).
     assert!(slider_max < 1e-5, "slider {slider_max:e} m beyond L1 + L2");
+}
+
+/// The rate of the joint `name` in `snap`.
+fn joint_rate(snap: &flexdyn::sim::Snapshot, name: &str) -> f64 {
+    snap.joints
+        .iter()
+        .find(|j| j.name == name)
+        .unwrap_or_else(|| panic!("joint {name}"))
+        .velocity
 }

@@ -9,28 +9,13 @@ use crate::common;
 use common::scenes::simulation;
 use flexdyn::sim::Controls;
 
+/// The chord angle at 0.5 s and at 1 s of `pendulum_history`.
 fn chord_angles(overrides: &[&str]) -> Result<[f64; 2], String> {
-    let mut sim = simulation("flexible_pendulum", overrides);
-    let h = sim.config.step;
-    let n = (1.0 / h).round() as u64;
-    let (mut prev, mut out) = (0.0_f64, [0.0; 2]);
-    for k in 1..=n {
-        sim.step(&Controls::NONE).map_err(|d| d.message)?;
-        let snap = sim.observe(&Controls::NONE).map_err(|d| d.message)?;
-        let d = &snap.deformations[0];
-        let link = &snap.links[0];
-        let tip = link.position + link.orientation * d.node_positions.last().expect("nodes").coords;
-        let raw = tip.y.atan2(tip.x);
-        prev += (raw - prev + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
-            - std::f64::consts::PI;
-        if k == n / 2 {
-            out[0] = prev;
-        }
-        if k == n {
-            out[1] = prev;
-        }
-    }
-    Ok(out)
+    let history = pendulum_history(overrides)?;
+    Ok([
+        history[history.len() / 2 - 1].2,
+        history[history.len() - 1].2,
+    ])
 }
 
 /// rk4 at h = 2e-3 s leaves its stability region and stops with a
