@@ -112,6 +112,74 @@ class TFMessage(IdlStruct, typename=_t("tf2_msgs", "TFMessage")):
     transforms: sequence[TransformStamped] = field(default_factory=list)
 
 
+# visualization_msgs/MarkerArray (the `markers` topic) and what it holds.
+@dataclass
+class Pose(IdlStruct, typename=_t("geometry_msgs", "Pose")):
+    position: Point = field(default_factory=Point)
+    orientation: Quaternion = field(default_factory=Quaternion)
+
+
+@dataclass
+class ColorRGBA(IdlStruct, typename=_t("std_msgs", "ColorRGBA")):
+    r: float32 = 0.0
+    g: float32 = 0.0
+    b: float32 = 0.0
+    a: float32 = 0.0
+
+
+@dataclass
+class Duration(IdlStruct, typename=_t("builtin_interfaces", "Duration")):
+    sec: int32 = 0
+    nanosec: uint32 = 0
+
+
+@dataclass
+class CompressedImage(IdlStruct, typename=_t("sensor_msgs", "CompressedImage")):
+    header: Header = field(default_factory=Header)
+    format: str = ""
+    data: sequence[uint8] = field(default_factory=list)
+
+
+@dataclass
+class UVCoordinate(IdlStruct, typename=_t("visualization_msgs", "UVCoordinate")):
+    u: float32 = 0.0
+    v: float32 = 0.0
+
+
+@dataclass
+class MeshFile(IdlStruct, typename=_t("visualization_msgs", "MeshFile")):
+    filename: str = ""
+    data: sequence[uint8] = field(default_factory=list)
+
+
+@dataclass
+class Marker(IdlStruct, typename=_t("visualization_msgs", "Marker")):
+    header: Header = field(default_factory=Header)
+    ns: str = ""
+    id: int32 = 0
+    type: int32 = 0
+    action: int32 = 0
+    pose: Pose = field(default_factory=Pose)
+    scale: Vector3 = field(default_factory=Vector3)
+    color: ColorRGBA = field(default_factory=ColorRGBA)
+    lifetime: Duration = field(default_factory=Duration)
+    frame_locked: bool = False
+    points: sequence[Point] = field(default_factory=list)
+    colors: sequence[ColorRGBA] = field(default_factory=list)
+    texture_resource: str = ""
+    texture: CompressedImage = field(default_factory=CompressedImage)
+    uv_coordinates: sequence[UVCoordinate] = field(default_factory=list)
+    text: str = ""
+    mesh_resource: str = ""
+    mesh_file: MeshFile = field(default_factory=MeshFile)
+    mesh_use_embedded_materials: bool = False
+
+
+@dataclass
+class MarkerArray(IdlStruct, typename=_t("visualization_msgs", "MarkerArray")):
+    markers: sequence[Marker] = field(default_factory=list)
+
+
 @dataclass
 class Deformation(IdlStruct, typename=_t("flexdyn", "Deformation")):
     link: str = ""

@@ -8,93 +8,18 @@ Runs inside the private network namespace (launch_scripts/netns.sh)."""
 import math
 import sys
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
-
-from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import float32, int32, sequence, uint8, uint32
 
 from conftest import decoded
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "launch_scripts"))
-from flexdyn_cyclone import Header, Peer, Point, Quaternion, Vector3  # noqa: E402
+from flexdyn_cyclone import MarkerArray, Peer  # noqa: E402
 from node_process import SCENES, start, stop  # noqa: E402
 
 NEEDS_NETNS = True  # conftest: fail outside the private network namespace
 
 TRIANGLE_LIST, LINE_STRIP = 11, 4
-
-
-def _t(name: str, pkg: str = "visualization_msgs") -> str:
-    return f"{pkg}::msg::dds_::{name}_"
-
-
-@dataclass
-class Pose(IdlStruct, typename=_t("Pose", "geometry_msgs")):
-    position: Point = field(default_factory=Point)
-    orientation: Quaternion = field(default_factory=Quaternion)
-
-
-@dataclass
-class ColorRGBA(IdlStruct, typename=_t("ColorRGBA", "std_msgs")):
-    r: float32 = 0.0
-    g: float32 = 0.0
-    b: float32 = 0.0
-    a: float32 = 0.0
-
-
-@dataclass
-class Duration(IdlStruct, typename=_t("Duration", "builtin_interfaces")):
-    sec: int32 = 0
-    nanosec: uint32 = 0
-
-
-@dataclass
-class CompressedImage(IdlStruct, typename=_t("CompressedImage", "sensor_msgs")):
-    header: Header = field(default_factory=Header)
-    format: str = ""
-    data: sequence[uint8] = field(default_factory=list)
-
-
-@dataclass
-class UVCoordinate(IdlStruct, typename=_t("UVCoordinate")):
-    u: float32 = 0.0
-    v: float32 = 0.0
-
-
-@dataclass
-class MeshFile(IdlStruct, typename=_t("MeshFile")):
-    filename: str = ""
-    data: sequence[uint8] = field(default_factory=list)
-
-
-@dataclass
-class Marker(IdlStruct, typename=_t("Marker")):
-    header: Header = field(default_factory=Header)
-    ns: str = ""
-    id: int32 = 0
-    type: int32 = 0
-    action: int32 = 0
-    pose: Pose = field(default_factory=Pose)
-    scale: Vector3 = field(default_factory=Vector3)
-    color: ColorRGBA = field(default_factory=ColorRGBA)
-    lifetime: Duration = field(default_factory=Duration)
-    frame_locked: bool = False
-    points: sequence[Point] = field(default_factory=list)
-    colors: sequence[ColorRGBA] = field(default_factory=list)
-    texture_resource: str = ""
-    texture: CompressedImage = field(default_factory=CompressedImage)
-    uv_coordinates: sequence[UVCoordinate] = field(default_factory=list)
-    text: str = ""
-    mesh_resource: str = ""
-    mesh_file: MeshFile = field(default_factory=MeshFile)
-    mesh_use_embedded_materials: bool = False
-
-
-@dataclass
-class MarkerArray(IdlStruct, typename=_t("MarkerArray")):
-    markers: sequence[Marker] = field(default_factory=list)
 
 
 def _stamp_ns(header) -> int:
