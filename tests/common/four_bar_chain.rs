@@ -11,6 +11,13 @@
 pub fn crank_angle(n: usize, l: f64, phi0: f64, rate0: f64, t_end: f64) -> f64 {
     let n = n as f64;
     let kappa = ((n + 1.0) / 2.0 + n) * 9.81 / (((n + 1.0) / 3.0 + n) * l);
+    cos_pendulum_angle(kappa, phi0, rate0, t_end)
+}
+
+/// φ(t_end) of φ̈ = −κ cos φ (every one-degree-of-freedom linkage on its
+/// parallelogram branch reduces to it) from φ(0) = `phi0`, φ̇(0) = `rate0`,
+/// by classical RK4 at a step of about 1e-5 s.
+pub fn cos_pendulum_angle(kappa: f64, phi0: f64, rate0: f64, t_end: f64) -> f64 {
     let f = |x: [f64; 2]| [x[1], -kappa * x[0].cos()];
     let steps = (t_end / 1e-5).round() as u64;
     let h = t_end / steps as f64;

@@ -65,19 +65,7 @@ fn parallelogram_reference(t_end: f64) -> f64 {
     let (a, m1, m2, m3, g) = (0.1, 0.1, 0.3, 0.1, 9.81);
     let j = (m1 + m3) * a * a / 3.0 + m2 * a * a;
     let k = g * a * (m1 / 2.0 + m3 / 2.0 + m2) / j;
-    let f = |x: [f64; 2]| [x[1], -k * x[0].cos()];
-    let h = 1e-5;
-    let mut x = [std::f64::consts::FRAC_PI_2, 4.0];
-    for _ in 0..(t_end / h).round() as u64 {
-        let k1 = f(x);
-        let k2 = f([x[0] + h / 2.0 * k1[0], x[1] + h / 2.0 * k1[1]]);
-        let k3 = f([x[0] + h / 2.0 * k2[0], x[1] + h / 2.0 * k2[1]]);
-        let k4 = f([x[0] + h * k3[0], x[1] + h * k3[1]]);
-        for i in 0..2 {
-            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
-    }
-    x[0]
+    common::four_bar_chain::cos_pendulum_angle(k, std::f64::consts::FRAC_PI_2, 4.0, t_end)
 }
 
 /// The crank turns 3.4 times in 2 s, so the linkage passes the collinear
