@@ -132,7 +132,7 @@ fn hot_path(c: &mut Criterion) {
         });
         // The range-space solve of `forward`: Z = L⁻¹ Tᵀ Gᵀ and S = Zᵀ Z
         // factorised, then w = L⁻¹ Tᵀ f, S λ = Zᵀ w − γ, v̇ = T L⁻ᵀ (w − Z λ).
-        let mut w = DVector::zeros(ws.layout.nv);
+        let mut w = DVector::zeros(ws.compiled.layout.nv);
         let mut lambda = DVector::zeros(ws.lambda.len());
         group.bench_function(format!("saddle_point/{name}"), |b| {
             b.iter(|| {

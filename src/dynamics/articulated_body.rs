@@ -168,7 +168,7 @@ impl ArticulatedTree {
             let w_b = a * bk.omega_body;
             node.bias = -match load {
                 Load::Forces => {
-                    let o = ws.layout.v_offset[b];
+                    let o = ws.compiled.layout.v_offset[b];
                     let torque = a * ws.force.fixed_rows::<3>(o + 3);
                     stack(&torque, &ws.force.fixed_rows::<3>(o).into_owned())
                 }
@@ -199,7 +199,7 @@ impl ArticulatedTree {
             let d_b = bk.r_world - joint_point;
             let r = bk.r_world - r_p;
             node.r = r;
-            let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[node.joint][2]);
+            let z = rot_p * (joint.parent.frame.rotation * ws.compiled.joint_basis[node.joint][2]);
             let zero = Vector3::zeros();
             node.s = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => stack(&z, &z.cross(&d_b)),
@@ -288,7 +288,7 @@ impl ArticulatedTree {
     fn write(&self, ws: &Workspace, out: &mut DVector<f64>) {
         for node in &self.nodes {
             let (aw, av) = split(&node.acc);
-            let o = ws.layout.v_offset[node.body];
+            let o = ws.compiled.layout.v_offset[node.body];
             let body = ws.bodies[node.body].rotation.transpose() * aw;
             out.fixed_rows_mut::<3>(o).copy_from(&av);
             out.fixed_rows_mut::<3>(o + 3).copy_from(&body);

@@ -26,7 +26,7 @@ impl Energy {
 pub fn energy(model: &Model, state: &State, ws: &Workspace) -> Energy {
     let mut e = Energy::default();
     for (b, body) in model.bodies.iter().enumerate() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         let bk = &ws.bodies[b];
         e.kinetic += body_kinetic_energy(
             &ws.mass_body[b],

@@ -66,8 +66,9 @@ pub fn highest_frequency(
     state: &State,
     ws: &mut Workspace,
 ) -> Result<Option<f64>, DynamicsError> {
-    let has_modes = ws.layout.modes.iter().any(|&n| n != 0);
+    let has_modes = ws.compiled.layout.modes.iter().any(|&n| n != 0);
     let servo_joints: Vec<_> = ws
+        .compiled
         .joint_drive
         .iter()
         .enumerate()
@@ -82,14 +83,14 @@ pub fn highest_frequency(
     update_kinematics_and_mass(model, state, ws)?;
     update_constraints(model, state.t, ws);
     factor_schur(ws);
-    let nv = ws.layout.nv;
+    let nv = ws.compiled.layout.nv;
     let servos: Vec<ServoStiffness> = servo_joints
         .into_iter()
         .map(|(ji, c)| {
             let joint = &model.joints[ji];
             let axis = parent_axis(
                 &frame_kinematics(model, &ws.bodies, &joint.parent),
-                &ws.joint_basis[ji],
+                &ws.compiled.joint_basis[ji],
             );
             let saved = std::mem::replace(&mut ws.force, DVector::zeros(nv));
             apply_joint_effort(model, ws, ji, 1.0, &axis);
@@ -193,8 +194,13 @@ fn for_each_mode(model: &Model, ws: &Workspace, mut f: impl FnMut(usize, usize, 
     let mut k = 0;
     for (b, body) in model.bodies.iter().enumerate() {
         let Some(flex) = &body.flexible else { continue };
-        let o = ws.layout.v_offset[b] + 6;
-        for (i, w) in flex.omega.iter().enumerate().take(ws.layout.modes[b]) {
+        let o = ws.compiled.layout.v_offset[b] + 6;
+        for (i, w) in flex
+            .omega
+            .iter()
+            .enumerate()
+            .take(ws.compiled.layout.modes[b])
+        {
             f(o + i, k, w * w);
             k += 1;
         }

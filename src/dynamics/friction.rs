@@ -42,6 +42,6 @@ pub fn slip_effort(model: &Model, ws: &Workspace, i: usize) -> Option<(usize, f6
     };
     let joint = &model.joints[blk.joint];
     let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
-    let axis = parent_axis(&fp, &ws.joint_basis[blk.joint]);
+    let axis = parent_axis(&fp, &ws.compiled.joint_basis[blk.joint]);
     Some((blk.joint, -joint.friction * direction, axis))
 }

@@ -52,7 +52,7 @@ pub fn joint_coordinate_at(model: &Model, ws: &Workspace, ji: usize) -> Option<(
     let joint = &model.joints[ji];
     let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
     let fc = frame_kinematics(model, &ws.bodies, &joint.child);
-    joint_coordinate(joint, &ws.joint_basis[ji], &fp, &fc)
+    joint_coordinate(joint, &ws.compiled.joint_basis[ji], &fp, &fc)
 }
 
 /// The coordinate of joint `ji` alone (no rate), from the frame poses:
@@ -64,7 +64,7 @@ pub fn joint_position_at(model: &Model, ws: &Workspace, ji: usize) -> Option<f64
     let along = |axes: &[Vector3<f64>; 3], d: &Vector3<f64>| {
         axes[0] * d[0] + axes[1] * d[1] + axes[2] * d[2]
     };
-    let [a1, a2, a] = &ws.joint_basis[ji];
+    let [a1, a2, a] = &ws.compiled.joint_basis[ji];
     match joint.kind {
         JointKind::Revolute | JointKind::Continuous => {
             let c1 = along(&axes_c, a1);

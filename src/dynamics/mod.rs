@@ -5,6 +5,7 @@
 //! Nothing here knows about ROS or MCAP.
 
 pub mod articulated_body;
+mod compiled;
 pub mod constraints;
 pub mod energy;
 mod error;
@@ -23,6 +24,7 @@ pub mod servo;
 mod state;
 mod workspace;
 
+pub use compiled::{Compiled, SolverPath};
 pub use error::DynamicsError;
 pub use kinematics::BodyKinematics;
 pub use layout::Layout;
@@ -64,9 +66,9 @@ pub fn update_kinematics_and_mass(
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
     ws.evaluated_at.valid = false;
-    update_body_kinematics(&ws.layout, state, &mut ws.bodies);
+    update_body_kinematics(&ws.compiled.layout, state, &mut ws.bodies);
     for (b, body) in model.bodies.iter().enumerate() {
-        if !ws.mass_varies[b] {
+        if !ws.compiled.mass_varies[b] {
             continue;
         }
         ws.inertia[b].update(body, &ws.bodies[b].p);
@@ -87,7 +89,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
     ws.force.as_mut_slice().fill(0.0);
     let effects = model.effects;
     for (b, body) in model.bodies.iter().enumerate() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         let bk = &ws.bodies[b];
         let inertia = &ws.inertia[b];
         forces::add_quadratic_velocity(body, bk, inertia, ws.force.rows_mut(o, dof));
@@ -104,7 +106,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
     if effects.contains(Effect::GeometricStiffening) {
         let loads = geometric_stiffening::StiffeningLoads {
             model,
-            layout: &ws.layout,
+            layout: &ws.compiled.layout,
             bodies: &ws.bodies,
             blocks: &ws.blocks,
             lagged,
@@ -112,7 +114,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
             springs: effects.contains(Effect::Springs),
         };
         for b in 0..model.bodies.len() {
-            let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+            let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
             geometric_stiffening::add_geometric_stiffening(&loads, b, ws.force.rows_mut(o, dof));
         }
     }
@@ -121,7 +123,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
             forces::add_spring(
                 model,
                 &ws.bodies,
-                &ws.layout.v_offset,
+                &ws.compiled.layout.v_offset,
                 spring,
                 &mut ws.force,
             );
@@ -131,11 +133,11 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
     for (ji, joint) in model.joints.iter().enumerate() {
         let set = ws.commanded[ji];
         // A servo's effort depends on the joint coordinate and rate.
-        let servo = match ws.joint_drive[ji] {
+        let servo = match ws.compiled.joint_drive[ji] {
             Some(DriveKind::Command(c)) if c.is_servo() && set.servo => Some(c),
             _ => None,
         };
-        let mut effort = match ws.joint_drive[ji] {
+        let mut effort = match ws.compiled.joint_drive[ji] {
             Some(DriveKind::Effort(signal)) => signal.value(t),
             Some(DriveKind::Command(_)) => set.effort,
             _ => 0.0,
@@ -146,7 +148,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
         }
         let fp = frame_kinematics(model, &ws.bodies, &joint.parent);
         let fc = frame_kinematics(model, &ws.bodies, &joint.child);
-        let basis = &ws.joint_basis[ji];
+        let basis = &ws.compiled.joint_basis[ji];
         if needs_rate || servo.is_some() {
             if let Some((q, rate)) = joint_coordinate(joint, basis, &fp, &fc) {
                 if let Some(drive) = servo {
@@ -193,7 +195,7 @@ pub(crate) fn apply_joint_effort(
             forces::add_point_force(
                 model,
                 &ws.bodies,
-                &ws.layout.v_offset,
+                &ws.compiled.layout.v_offset,
                 &joint.child,
                 &v,
                 &mut ws.force,
@@ -201,7 +203,7 @@ pub(crate) fn apply_joint_effort(
             forces::add_point_force(
                 model,
                 &ws.bodies,
-                &ws.layout.v_offset,
+                &ws.compiled.layout.v_offset,
                 &joint.parent,
                 &-v,
                 &mut ws.force,
@@ -211,7 +213,7 @@ pub(crate) fn apply_joint_effort(
             forces::add_frame_torque(
                 model,
                 &ws.bodies,
-                &ws.layout.v_offset,
+                &ws.compiled.layout.v_offset,
                 &joint.child,
                 &v,
                 &mut ws.force,
@@ -219,7 +221,7 @@ pub(crate) fn apply_joint_effort(
             forces::add_frame_torque(
                 model,
                 &ws.bodies,
-                &ws.layout.v_offset,
+                &ws.compiled.layout.v_offset,
                 &joint.parent,
                 &-v,
                 &mut ws.force,
@@ -299,7 +301,7 @@ pub fn forward(
 }
 
 /// v̇ only (`ws.vdot`; λ is not computed) at `state`: by the articulated-body
-/// recursion for a tree of rigid bodies (`ws.articulated`), which needs no
+/// recursion on that solver path (`Compiled::path`), which needs no
 /// constraint Jacobian, else by `forward`. Baumgarte terms act on the
 /// constraint equations, so they take the saddle-point path too. The
 /// explicit integrators' stages need nothing more.

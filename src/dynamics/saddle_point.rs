@@ -58,17 +58,17 @@ pub fn factor_schur_at(ws: &mut Workspace, state: &State) {
 pub fn factor_schur(ws: &mut Workspace) -> bool {
     ws.schur_key.valid = false;
     let Workspace {
+        compiled,
         blocks,
-        friction_blocks,
         l_inv_gt,
         mass_factor,
         bodies,
         schur,
-        pairs,
         rank_deficient_evaluations,
         dependent_equations,
         ..
     } = ws;
+    let (friction_blocks, pairs) = (&compiled.friction_blocks, &compiled.pairs);
     for (blk, z) in blocks.iter().zip(l_inv_gt.iter_mut()) {
         for s in 0..2 {
             let (Some(jac), Some(z)) = (blk.jacobian_t[s].as_ref(), z[s].as_mut()) else {
@@ -195,7 +195,7 @@ pub fn add_y_times(
         for s in 0..2 {
             let Some(y) = y[s].as_ref() else { continue };
             let b = blk.bodies[s].expect("side with Y acts on a body");
-            let o = ws.layout.v_offset[b];
+            let o = ws.compiled.layout.v_offset[b];
             let mut seg = out.rows_mut(o, y.nrows());
             seg.gemv(alpha, y, &lam, 1.0);
         }
@@ -209,7 +209,7 @@ pub fn yt_times(ws: &Workspace, y: &BlockSideMatrices, x: &DVector<f64>, out: &m
         for s in 0..2 {
             let Some(y) = y[s].as_ref() else { continue };
             let b = blk.bodies[s].expect("side with Y acts on a body");
-            let o = ws.layout.v_offset[b];
+            let o = ws.compiled.layout.v_offset[b];
             let mut seg = out.rows_mut(blk.row0, blk.rows);
             seg.gemv_tr(1.0, y, &x.rows(o, y.nrows()), 1.0);
         }
@@ -225,7 +225,7 @@ pub fn g_times(ws: &Workspace, x: &DVector<f64>, out: &mut DVector<f64>) {
                 continue;
             };
             let b = blk.bodies[s].expect("side with a Jacobian acts on a body");
-            let o = ws.layout.v_offset[b];
+            let o = ws.compiled.layout.v_offset[b];
             let mut seg = out.rows_mut(blk.row0, blk.rows);
             seg.gemv_tr(1.0, jac, &x.rows(o, jac.nrows()), 1.0);
         }
@@ -241,7 +241,7 @@ pub fn add_gt_times(ws: &Workspace, lambda: &DVector<f64>, alpha: f64, out: &mut
                 continue;
             };
             let b = blk.bodies[s].expect("side with a Jacobian acts on a body");
-            let o = ws.layout.v_offset[b];
+            let o = ws.compiled.layout.v_offset[b];
             let mut seg = out.rows_mut(o, jac.nrows());
             seg.gemv(alpha, jac, &lam, 1.0);
         }
@@ -251,7 +251,7 @@ pub fn add_gt_times(ws: &Workspace, lambda: &DVector<f64>, alpha: f64, out: &mut
 /// x ← M⁻¹ x, body by body.
 pub fn apply_minv(ws: &Workspace, x: &mut DVector<f64>) {
     for b in 0..ws.bodies.len() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         ws.mass_factor[b].solve_world(&ws.bodies[b].rotation, x.rows_mut(o, dof));
     }
 }
@@ -260,7 +260,7 @@ pub fn apply_minv(ws: &Workspace, x: &mut DVector<f64>) {
 pub fn apply_l_inv(ws: &Workspace, x: &mut DVector<f64>) {
     let x = x.as_mut_slice();
     for b in 0..ws.bodies.len() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         ws.mass_factor[b].forward_world(&ws.bodies[b].rotation, &mut x[o..o + dof]);
     }
 }
@@ -269,7 +269,7 @@ pub fn apply_l_inv(ws: &Workspace, x: &mut DVector<f64>) {
 pub fn apply_l_inv_t(ws: &Workspace, x: &mut DVector<f64>) {
     let x = x.as_mut_slice();
     for b in 0..ws.bodies.len() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         ws.mass_factor[b].backward_world(&ws.bodies[b].rotation, &mut x[o..o + dof]);
     }
 }
@@ -279,7 +279,7 @@ pub fn apply_l_inv_t(ws: &Workspace, x: &mut DVector<f64>) {
 /// rotated back.
 pub fn mass_times(ws: &Workspace, x: &DVector<f64>, out: &mut DVector<f64>) {
     for b in 0..ws.bodies.len() {
-        let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+        let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
         let a = &ws.bodies[b].rotation;
         let mbar = &ws.mass_body[b];
         let xr = a.transpose() * x.fixed_rows::<3>(o);

@@ -1,19 +1,22 @@
 //! Scratch memory of the step pipeline, allocated once per model so that the
 //! step allocates nothing (MuJoCo's mjData habit: derived quantities,
-//! factorisations and counters live here, not in `State`).
+//! factorisations and counters live here, not in `State`; the topology they
+//! are sized for is `Compiled`).
 
-use nalgebra::{DMatrix, DVector, Vector3};
+use std::sync::Arc;
 
-use crate::model::{Drive, DriveKind, Effect, JointKind, Model, Profile};
+use nalgebra::{DMatrix, DVector};
+
+use crate::model::{Model, Profile};
 
 use super::articulated_body::ArticulatedTree;
-use super::constraints::{axis_basis, ConstraintBlock, ConstraintValues};
+use super::constraints::{ConstraintBlock, ConstraintValues};
 use super::friction::FrictionMode;
 use super::kinematics::BodyKinematics;
 use super::kkt::EnvelopeLdl;
-use super::mass_matrix::{body_mass_matrix, mass_matrix_varies, BodyMassFactor, DeformedInertia};
+use super::mass_matrix::{body_mass_matrix, BodyMassFactor, DeformedInertia};
 use super::servo::Setpoint;
-use super::Layout;
+use super::Compiled;
 
 /// Where `Workspace::l_inv_gt` and `schur` were last factorised by
 /// `saddle_point::factor_schur_at` (time, positions, friction modes), so
@@ -73,34 +76,24 @@ impl EvaluationKey {
     }
 }
 
-/// Two constraint blocks that act on the same body: (block j, side of j, block k, side of k, body), block j factorised no earlier than k (`ordering`).
-pub type BlockPair = super::ordering::BlockPair;
-
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    pub layout: Layout,
+    /// The topology the buffers are sized for (shared, never changed).
+    pub compiled: Arc<Compiled>,
     pub bodies: Vec<BodyKinematics>,
     pub inertia: Vec<DeformedInertia>,
     /// M̄ per body (body-frame mass matrix).
     pub mass_body: Vec<DMatrix<f64>>,
     pub mass_factor: Vec<BodyMassFactor>,
-    /// Whether M̄ of a body is rebuilt every evaluation (`deformation_inertia`).
-    pub mass_varies: Vec<bool>,
+    /// The constraint blocks of `compiled` with their Jacobian buffers, the
+    /// friction modes the evaluation reads and the holds' targets.
     pub blocks: Vec<ConstraintBlock>,
-    /// The blocks with a Coulomb-friction lock row (fixed at construction;
-    /// empty for most models, so friction costs them nothing).
-    pub friction_blocks: Vec<usize>,
-    /// The articulated-body recursion, for a tree of rigid bodies (it gives
-    /// v̇ without λ; `forward_accelerations`).
+    /// The scratch of the articulated-body recursion (on that solver path,
+    /// `Compiled::path`; it gives v̇ without λ: `forward_accelerations`).
     pub articulated: Option<ArticulatedTree>,
     pub constraints: ConstraintValues,
-    /// (a₁, a₂, a) of every joint.
-    pub joint_basis: Vec<[Vector3<f64>; 3]>,
-    /// The drive on each joint, if any.
-    pub joint_drive: Vec<Option<DriveKind>>,
     /// What `joint_commands` tells each joint (used by `command` drives).
     pub commanded: Vec<Setpoint>,
-    pub pairs: Vec<BlockPair>,
     /// Z = L⁻¹ Tᵀ Gᵀ per block and side (dof × rows), M = (T L)(T L)ᵀ the
     /// body's Cholesky factor (see `saddle_point`).
     pub l_inv_gt: Vec<[Option<DMatrix<f64>>; 2]>,
@@ -124,16 +117,9 @@ pub struct Workspace {
 }
 
 impl Workspace {
-    pub fn new(model: &Model) -> Self {
-        Self::with_holds(model, &[])
-    }
-
-    /// The workspace of `model` with the prescribed-position drives `holds`
-    /// added to its own (on joints without one): the initial assembly holds
-    /// requested joint values this way, as data, without a changed Model.
-    /// The holds' targets can be moved with `set_hold`.
-    pub fn with_holds(model: &Model, holds: &[Drive]) -> Self {
-        let layout = Layout::new(model);
+    /// The buffers and factorisations of `compiled`'s model.
+    pub fn new(model: &Model, compiled: &Arc<Compiled>) -> Self {
+        let layout = &compiled.layout;
         let nb = model.bodies.len();
         let bodies: Vec<BodyKinematics> = layout
             .modes
@@ -141,11 +127,6 @@ impl Workspace {
             .map(|&nm| BodyKinematics::new(nm))
             .collect();
         let inertia: Vec<DeformedInertia> = model.bodies.iter().map(DeformedInertia::new).collect();
-        let mass_varies: Vec<bool> = model
-            .bodies
-            .iter()
-            .map(|b| mass_matrix_varies(model, b))
-            .collect();
         let mut mass_body = Vec::with_capacity(nb);
         let mut mass_factor = Vec::with_capacity(nb);
         for (b, body) in model.bodies.iter().enumerate() {
@@ -157,85 +138,28 @@ impl Workspace {
             mass_body.push(m);
             mass_factor.push(factor);
         }
-
-        let mut joint_drive = vec![None; model.joints.len()];
-        for d in model.drives.iter().chain(holds) {
-            joint_drive[d.joint] = Some(d.kind);
-        }
-        let joint_basis: Vec<[Vector3<f64>; 3]> =
-            model.joints.iter().map(|j| axis_basis(&j.axis)).collect();
-        let mut blocks = Vec::with_capacity(model.joints.len());
-        let mut row0 = 0;
-        for (ji, joint) in model.joints.iter().enumerate() {
-            let drive = match joint_drive[ji] {
-                Some(DriveKind::Position(p)) => Some(p),
-                _ => None,
-            };
-            // A lock row for Coulomb friction on a joint whose motion is free
-            // (a prescribed joint's friction only adds to its reaction).
-            // Slipping, direction still unknown, until `sim::friction` sets
-            // the mode from the initial state.
-            let friction = (model.effects.contains(Effect::JointFriction)
-                && joint.friction > 0.0
-                && drive.is_none()
-                && matches!(
-                    joint.kind,
-                    JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic
-                ))
-            .then_some(FrictionMode::Slip { direction: 0.0 });
-            let rows = joint.kind.equation_count()
-                + usize::from(drive.is_some())
-                + usize::from(friction.is_some());
-            let jac = |side: Option<usize>| side.map(|b| DMatrix::zeros(layout.dof(b), rows));
-            blocks.push(ConstraintBlock {
-                joint: ji,
-                row0,
-                rows,
-                drive,
-                friction,
-                bodies: [joint.parent.body, joint.child.body],
-                basis: joint_basis[ji],
-                jacobian_t: [jac(joint.parent.body), jac(joint.child.body)],
-            });
-            row0 += rows;
-        }
-        let m = row0;
-        // The rows of S in a fill-reducing order (closed loops), once.
-        let (pairs, schur) = super::ordering::schur_structure(&blocks);
+        let blocks = compiled.blocks.clone();
+        let m = compiled.rows;
         let l_inv_gt = blocks
             .iter()
             .map(|blk| {
-                let j = &model.joints[blk.joint];
                 let y = |side: Option<usize>| side.map(|b| DMatrix::zeros(layout.dof(b), blk.rows));
-                [y(j.parent.body), y(j.child.body)]
+                [y(blk.bodies[0]), y(blk.bodies[1])]
             })
             .collect();
         let nv = layout.nv;
         let key_friction: Vec<_> = blocks.iter().map(|b| b.friction).collect();
-        // Held joints are prescribed ones: the saddle-point path.
-        let articulated =
-            ArticulatedTree::for_model(model, blocks.iter().any(|b| b.friction.is_some()))
-                .filter(|_| holds.is_empty());
         Workspace {
             bodies,
             inertia,
             mass_body,
             mass_factor,
-            mass_varies,
-            friction_blocks: blocks
-                .iter()
-                .enumerate()
-                .filter_map(|(i, b)| b.friction.is_some().then_some(i))
-                .collect(),
             blocks,
-            articulated,
+            articulated: compiled.articulated.clone(),
             constraints: ConstraintValues::new(m),
-            joint_basis,
-            joint_drive,
             commanded: vec![Setpoint::default(); model.joints.len()],
-            pairs,
             l_inv_gt,
-            schur,
+            schur: compiled.schur.clone(),
             schur_key: SchurKey {
                 valid: false,
                 t: f64::NAN,
@@ -256,25 +180,28 @@ impl Workspace {
             rank_deficient_evaluations: 0,
             dependent_equations: 0,
             evaluations: 0,
-            layout,
+            compiled: Arc::clone(compiled),
         }
     }
 
+    /// `Compiled::new(model)` and its workspace (for tools and tests that
+    /// evaluate a model outside a `Simulation`).
+    pub fn for_model(model: &Model) -> Self {
+        Self::new(model, &Arc::new(Compiled::new(model)))
+    }
+
     /// Move the target of the prescribed-position drive of `joint` (one of
-    /// the `holds` of `with_holds`, or a drive of the model) to `profile`;
-    /// the constraint values held here are then stale.
+    /// the holds of `Compiled::with_holds`, or a drive of the model) to
+    /// `profile`; the constraint values held here are then stale.
     pub fn set_hold(&mut self, joint: usize, profile: Profile) {
-        let blk = self
-            .blocks
-            .iter_mut()
-            .find(|b| b.joint == joint)
-            .expect("every joint has a constraint block");
+        let blk = self.compiled.joint_block[joint]
+            .map(|i| &mut self.blocks[i])
+            .expect("a held joint has a constraint block");
         assert!(
             blk.drive.is_some(),
             "set_hold on a joint without a drive row"
         );
         blk.drive = Some(profile);
-        self.joint_drive[joint] = Some(DriveKind::Position(profile));
         self.evaluated_at.valid = false;
     }
 }

@@ -98,7 +98,7 @@ impl Integrator for Abm4 {
             state.v.axpy(h * w / 24.0, &self.history_v[k], 1.0);
         }
         state.t += h;
-        state.normalize_quaternions(&ws.layout);
+        state.normalize_quaternions(&ws.compiled.layout);
         Ok(())
     }
 

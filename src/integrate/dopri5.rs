@@ -192,7 +192,7 @@ impl Dopri5 {
                 self.current.q.copy_from(&self.stage.q);
                 self.current.v.copy_from(&self.stage.v);
                 self.current.t += h;
-                self.current.normalize_quaternions(&ws.layout);
+                self.current.normalize_quaternions(&ws.compiled.layout);
                 self.counters.accepted += 1;
                 self.counters.smallest_step = self.counters.smallest_step.min(h);
                 self.h_next = h * factor;
@@ -284,7 +284,7 @@ impl Integrator for Dopri5 {
         self.dense_q.evaluate(theta, &mut state.q);
         self.dense_v.evaluate(theta, &mut state.v);
         state.t = t_out;
-        state.normalize_quaternions(&ws.layout);
+        state.normalize_quaternions(&ws.compiled.layout);
         Ok(())
     }
 

@@ -105,7 +105,7 @@ impl Integrator for ExplicitRungeKutta {
             state.v.axpy(h * b, &self.kv[i], 1.0);
         }
         state.t += h;
-        state.normalize_quaternions(&ws.layout);
+        state.normalize_quaternions(&ws.compiled.layout);
         Ok(())
     }
 

@@ -186,7 +186,7 @@ pub fn derivative(
     vdot: &mut DVector<f64>,
 ) -> Result<(), IntegrateError> {
     forward_accelerations(model, state, lagged, stabilization, ws)?;
-    position_rates(&ws.layout, &state.q, &state.v, qdot);
+    position_rates(&ws.compiled.layout, &state.q, &state.v, qdot);
     vdot.copy_from(&ws.vdot);
     Ok(())
 }

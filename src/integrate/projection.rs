@@ -56,7 +56,7 @@ pub fn project_positions(
         ws.schur.solve_mut(&mut lambda);
         minv_gt_times(ws, &lambda, -1.0, &mut delta);
         ws.lambda = lambda;
-        state.retract(&ws.layout, &delta);
+        state.retract(&ws.compiled.layout, &delta);
         report.iterations += 1;
     }
     ws.vdot = delta;
@@ -93,7 +93,7 @@ pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
     state.v += &dv;
     ws.vdot = dv;
     ws.lambda = lambda;
-    update_body_velocities(&ws.layout, state, &mut ws.bodies);
+    update_body_velocities(&ws.compiled.layout, state, &mut ws.bodies);
     let mut gdot = std::mem::take(&mut ws.constraints.gdot);
     g_times(ws, &state.v, &mut gdot);
     gdot += &ws.constraints.g_t;
@@ -141,6 +141,6 @@ fn project_tree_velocities(model: &Model, state: &mut State, ws: &mut Workspace)
         .expect("project_tree needs the articulated-body recursion");
     tree.project_velocities(model, ws, &mut state.v);
     ws.articulated = Some(tree);
-    update_body_velocities(&ws.layout, state, &mut ws.bodies);
+    update_body_velocities(&ws.compiled.layout, state, &mut ws.bodies);
     update_constraint_values(model, state.t, ws);
 }

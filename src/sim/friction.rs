@@ -35,7 +35,7 @@ pub fn update_modes(
     state: &mut State,
     ws: &mut Workspace,
 ) -> Result<bool, SimError> {
-    if ws.friction_blocks.is_empty() {
+    if ws.compiled.friction_blocks.is_empty() {
         return Ok(false);
     }
     state.load_friction(ws);
@@ -55,8 +55,8 @@ fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, 
     update_kinematics_and_mass(model, state, ws)?;
     let mut changed = false;
     let mut stopped = false;
-    for k in 0..ws.friction_blocks.len() {
-        let i = ws.friction_blocks[k];
+    for k in 0..ws.compiled.friction_blocks.len() {
+        let i = ws.compiled.friction_blocks[k];
         let Some(FrictionMode::Slip { direction }) = ws.blocks[i].friction else {
             continue;
         };
@@ -82,6 +82,7 @@ fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, 
         project_velocities(model, state, ws)?;
     }
     if !ws
+        .compiled
         .friction_blocks
         .iter()
         .any(|&i| matches!(ws.blocks[i].friction, Some(FrictionMode::Stick { .. })))
@@ -90,8 +91,8 @@ fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, 
     }
     // The holding efforts at this state.
     forward(model, state, lagged_loads, &Stabilization::None, ws)?;
-    for k in 0..ws.friction_blocks.len() {
-        let i = ws.friction_blocks[k];
+    for k in 0..ws.compiled.friction_blocks.len() {
+        let i = ws.compiled.friction_blocks[k];
         let blk = &ws.blocks[i];
         let Some(FrictionMode::Stick { .. }) = blk.friction else {
             continue;

@@ -14,11 +14,12 @@
 //!    (`velocities`), with a warning when a requested rate cannot be kept.
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
-use crate::dynamics::{update_kinematics_and_mass, State, Workspace};
+use crate::dynamics::{update_kinematics_and_mass, Compiled, State, Workspace};
 use crate::integrate::projection::{project_positions, ProjectionReport};
 use crate::model::{Drive, DriveKind, JointKind, Linear, Model, Profile};
 
@@ -102,8 +103,8 @@ pub fn assemble_initial_state(
         holds
     };
     let mut holds = held(&mut initial.positions.keys().copied(), &value);
-    let mut ws = Workspace::with_holds(model, &holds);
-    let mut state = State::zero(&ws.layout);
+    let mut ws = Workspace::new(model, &Arc::new(Compiled::with_holds(model, &holds)));
+    let mut state = State::zero(&ws.compiled.layout);
     let by_continuation = model.joints.iter().any(|j| j.is_loop).then(|| {
         assemble_by_continuation(
             model, &mut ws, &mut holds, initial, &value, &rate, &mut state,
@@ -141,7 +142,7 @@ pub fn assemble_initial_state(
         .chain(initial.velocities.keys())
         .copied();
     let vel_holds = held(&mut joints, &|ji| assembled[ji]);
-    let mut ws = Workspace::with_holds(model, &vel_holds);
+    let mut ws = Workspace::new(model, &Arc::new(Compiled::with_holds(model, &vel_holds)));
     let warnings = velocities::complete_velocities(model, &mut state, &mut ws, &vel_holds, &rate)?;
     Ok((state, warnings))
 }
@@ -259,7 +260,7 @@ fn tree_kinematics(
     rate: &dyn Fn(usize) -> f64,
     floating: &BTreeMap<usize, FloatingStart>,
 ) -> Result<(), SimError> {
-    let layout = &ws.layout;
+    let layout = &ws.compiled.layout;
     let nb = model.bodies.len();
     let mut placed = vec![false; nb];
     // world pose, world linear and angular velocity of each body origin
@@ -281,7 +282,7 @@ fn tree_kinematics(
                 Some(p) if placed[p] => (pose[p], vel[p]),
                 Some(_) => continue,
             };
-            let basis = ws.joint_basis[ji];
+            let basis = ws.compiled.joint_basis[ji];
             let axis = basis[2];
             let (q, qd) = (value(ji), rate(ji));
             let motion = match joint.kind {

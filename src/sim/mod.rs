@@ -20,12 +20,14 @@ pub use joint_tracking::LimitExcursion;
 pub use snapshot::{snapshot, DeformationSample, JointSample, LinkPose, ResidualSample, Snapshot};
 pub use state::State;
 
+use std::sync::Arc;
+
 use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
 use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::{
     forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
-    update_kinematics_and_mass, DynamicsError, Stabilization, Workspace,
+    update_kinematics_and_mass, Compiled, DynamicsError, Stabilization, Workspace,
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions, project_tree};
 use crate::integrate::{integrator_for, Method};
@@ -72,6 +74,8 @@ pub struct RankDeficiency {
 
 pub struct Simulation {
     pub model: Model,
+    /// The model's topology and solver path, built once (`dynamics::Compiled`).
+    pub compiled: Arc<Compiled>,
     pub config: SolverConfig,
     /// Everything that evolves (a clone is a snapshot: see `State`).
     pub state: State,
@@ -107,7 +111,8 @@ impl Simulation {
         initial: &InitialConditions,
     ) -> Result<Self, SimError> {
         let (dynamics, initial_warnings) = assemble_initial_state(&model, initial)?;
-        let mut ws = Workspace::new(&model);
+        let compiled = Arc::new(Compiled::new(&model));
+        let mut ws = Workspace::new(&model, &compiled);
         // The integrator's buffers take only their sizes from here; its
         // history starts at the first step.
         let integrator = integrator_for(config.method, &dynamics, &ws);
@@ -140,6 +145,7 @@ impl Simulation {
             highest_frequency,
             initial_warnings,
             model,
+            compiled,
             config,
             state,
             ws,
@@ -246,7 +252,7 @@ impl Simulation {
                     max_iterations,
                 } => {
                     let (model, state, ws) = (&self.model, &mut *dynamics, &mut self.ws);
-                    let r = if ws.articulated.is_some() {
+                    let r = if ws.compiled.articulated_body() {
                         project_tree(model, state, ws, tolerance, max_iterations)?
                     } else {
                         let r = project_positions(model, state, ws, tolerance, max_iterations)?;
@@ -268,7 +274,7 @@ impl Simulation {
         if let Err(message) = result {
             return Err(self.divergence(message));
         }
-        if !self.ws.friction_blocks.is_empty() {
+        if !self.ws.compiled.friction_blocks.is_empty() {
             // Mode switches may project the velocities and evaluate again.
             evaluated = false;
         }
@@ -278,10 +284,13 @@ impl Simulation {
             Err(message) => return Err(self.divergence(message)),
         }
         let state = &self.state.dynamics;
-        if let Some(message) = divergence::check_state(&self.model, state, &self.ws.layout) {
+        if let Some(message) = divergence::check_state(&self.model, state, &self.ws.compiled.layout)
+        {
             return Err(self.divergence(message));
         }
-        if let Some(message) = divergence::check_motion(&self.model, state, &self.ws.layout) {
+        if let Some(message) =
+            divergence::check_motion(&self.model, state, &self.ws.compiled.layout)
+        {
             return Err(self.divergence(message));
         }
         let e = match self.monitor(evaluated) {
@@ -326,7 +335,7 @@ impl Simulation {
             // The saddle-point path reuses this evaluation in the next
             // step's first stage; the articulated-body path needs no G.
             let (model, state, ws) = (&self.model, &self.state.dynamics, &mut self.ws);
-            if ws.articulated.is_some() {
+            if ws.compiled.articulated_body() {
                 update_kinematics_and_constraint_values(model, state, ws)?;
             } else {
                 update_kinematics_and_constraints(model, state, ws)?;

@@ -89,7 +89,7 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
         let Some((position, velocity)) = joint_coordinate_at(model, ws, ji) else {
             continue;
         };
-        let effort = match ws.joint_drive[ji] {
+        let effort = match ws.compiled.joint_drive[ji] {
             Some(DriveKind::Effort(s)) => s.value(state.t),
             // What the servo applies at this state (dynamics::servo).
             Some(DriveKind::Command(drive)) => servo_effort(
@@ -101,7 +101,8 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
                 velocity,
             ),
             Some(DriveKind::Position(_)) => {
-                let blk = &ws.blocks[ji];
+                let blk = &ws.blocks
+                    [ws.compiled.joint_block[ji].expect("a prescribed joint has a block")];
                 -ws.lambda[blk.row0 + blk.rows - 1]
             }
             None => 0.0,
@@ -119,8 +120,8 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
         .enumerate()
         .map(|(b, body)| LinkPose {
             name: body.name.clone(),
-            position: state.position(&ws.layout, b),
-            orientation: state.orientation(&ws.layout, b),
+            position: state.position(&ws.compiled.layout, b),
+            orientation: state.orientation(&ws.compiled.layout, b),
         })
         .collect();
     let mut deformations = Vec::new();
@@ -158,8 +159,8 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
         position: Vec::with_capacity(ws.blocks.len()),
         velocity: Vec::with_capacity(ws.blocks.len()),
     };
-    // A floating joint's block has no equation: nothing to report.
-    for blk in ws.blocks.iter().filter(|b| b.rows > 0) {
+    // A floating joint has no equation and no block: nothing to report.
+    for blk in &ws.blocks {
         residuals.names.push(model.joints[blk.joint].name.clone());
         residuals.position.push(c.g.rows(blk.row0, blk.rows).amax());
         residuals

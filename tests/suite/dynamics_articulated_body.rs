@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use flexdyn::dynamics::{forward, forward_accelerations, Stabilization};
+use flexdyn::dynamics::{forward, forward_accelerations, SolverPath, Stabilization};
 use flexdyn::integrate::Method;
 use flexdyn::model::{
     Attachment, Drive, DriveKind, Effect, EffectSet, JointKind, Model, Signal, SpringDamper,
@@ -115,7 +115,11 @@ fn largest_difference(model: Model, rates: &[(usize, f64)]) -> f64 {
     };
     let mut sim =
         Simulation::new(model, projected(Method::Rk4, 1e-3), &initial).expect("assembles");
-    assert!(sim.ws.articulated.is_some(), "the recursion applies");
+    assert_eq!(
+        sim.compiled.path,
+        SolverPath::ArticulatedBody,
+        "the recursion applies"
+    );
     let mut worst: f64 = 0.0;
     for _ in 0..10 {
         for _ in 0..50 {

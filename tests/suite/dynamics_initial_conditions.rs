@@ -277,7 +277,10 @@ fn a_flexible_rod_in_a_slider_crank_starts_with_the_rigid_loop_rates() {
         .iter()
         .position(|b| b.name == "rod")
         .expect("rod");
-    let (o, nm) = (sim.ws.layout.v_offset[rod], sim.ws.layout.modes[rod]);
+    let (o, nm) = (
+        sim.compiled.layout.v_offset[rod],
+        sim.compiled.layout.modes[rod],
+    );
     assert_eq!(nm, 6);
     let modal = sim.state.dynamics.v.rows(o + 6, nm).amax();
     assert!(modal == 0.0, "modal rates {modal:e}");

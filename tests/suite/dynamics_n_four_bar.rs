@@ -96,7 +96,7 @@ fn n_four_bar_schur_envelope_grows_linearly() {
     let entries: Vec<usize> = [8, 16, 32, 64]
         .iter()
         .map(|&n| {
-            Workspace::new(&load_n_four_bar(&dir, n, &[]).model)
+            Workspace::for_model(&load_n_four_bar(&dir, n, &[]).model)
                 .schur
                 .stored_entries()
         })

@@ -304,7 +304,7 @@ fn rigid_box_flips_like_eulers_equations() {
     );
     // The free body's centre moves at its initial velocity, to the
     // round-off of 10⁴ additions reaching 3 m (10⁴ · 2.2e-16 · 3 m ≈ 7e-12 m).
-    let x = sim.state.dynamics.position(&sim.ws.layout, 0);
+    let x = sim.state.dynamics.position(&sim.compiled.layout, 0);
     let dx = (x - Vector3::new(3.0, 0.0, 0.0)).norm();
     assert!(dx < 1e-11, "the centre is {dx:.2e} m off x = v t");
 }
@@ -336,7 +336,7 @@ fn slab_on_a_planar_joint_moves_as_a_free_body_in_the_plane() {
         &InitialConditions::default(),
     )
     .expect("assembles");
-    let layout = sim.ws.layout.clone();
+    let layout = sim.compiled.layout.clone();
     let a0 = sim.state.dynamics.orientation(&layout, 0);
     let n = a0 * Vector3::z();
     assert!((n - Vector3::new(0.0, -(0.5f64).sin(), 0.5f64.cos())).norm() < 1e-15);

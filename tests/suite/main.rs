@@ -13,6 +13,7 @@ mod cli_bench;
 mod cli_check;
 mod cli_play;
 mod cli_run;
+mod compiled_topology;
 mod dense_output;
 mod dynamics_articulated_body;
 mod dynamics_divergence;

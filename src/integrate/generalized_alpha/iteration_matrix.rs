@@ -121,7 +121,7 @@ impl IterationMatrix {
         // x = Ĥ⁻¹ (b₁ − Gᵀ μ) = T L⁻ᵀ (w − Z μ).
         let xs = x.as_mut_slice();
         for (b, f) in self.factors.iter().enumerate() {
-            let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+            let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
             f.forward_world(&self.rotations[b], &mut xs[o..o + dof]);
         }
         yt_times(ws, &self.z, x, mu);
@@ -130,7 +130,7 @@ impl IterationMatrix {
         add_y_times(ws, &self.z, mu, -1.0, x);
         let xs = x.as_mut_slice();
         for (b, f) in self.factors.iter().enumerate() {
-            let (o, dof) = (ws.layout.v_offset[b], ws.layout.dof(b));
+            let (o, dof) = (ws.compiled.layout.v_offset[b], ws.compiled.layout.dof(b));
             f.backward_world(&self.rotations[b], &mut xs[o..o + dof]);
         }
     }

@@ -204,7 +204,7 @@ impl GeneralizedAlpha {
         }
         for k in 0..MAX_ITERATIONS {
             state.q.copy_from(&self.q_start);
-            state.retract(&ws.layout, &self.dq);
+            state.retract(&ws.compiled.layout, &self.dq);
             if let Err(e) = update_kinematics_and_mass(model, state, ws) {
                 return Err(failure(k, ws, &self.residual, e.into()));
             }
@@ -291,7 +291,7 @@ impl GeneralizedAlpha {
             };
             if converged {
                 state.q.copy_from(&self.q_start);
-                state.retract(&ws.layout, &self.dq);
+                state.retract(&ws.compiled.layout, &self.dq);
                 return Ok(slowest);
             }
             previous = norm;

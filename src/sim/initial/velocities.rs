@@ -7,7 +7,7 @@
 //! rates 0), ġ(v₀) = G v₀ + ∂g/∂t = r and Δ acting on the rigid coordinates
 //! only (Δ_modal = 0), split the rows of G into the hard rows H (joints,
 //! loop joints and the model's prescribed drives) and the soft rows S (one
-//! per requested joint rate, the hold of `with_holds`):
+//! per requested joint rate, the hold of `Compiled::with_holds`):
 //!
 //! 1. H Δ = −r_H: the mechanism's own constraints, in least squares if they
 //!    contradict each other (then a warning);
@@ -95,13 +95,13 @@ pub fn complete_velocities(
         y_h
     };
     let delta = &p * y;
-    for b in 0..ws.layout.modes.len() {
-        let o = ws.layout.v_offset[b];
+    for b in 0..ws.compiled.layout.modes.len() {
+        let o = ws.compiled.layout.v_offset[b];
         for k in 0..6 {
             state.v[o + k] += delta[6 * b + k];
         }
     }
-    update_body_velocities(&ws.layout, state, &mut ws.bodies);
+    update_body_velocities(&ws.compiled.layout, state, &mut ws.bodies);
     for d in holds {
         let (want, got) = (
             requested(d.joint),
@@ -126,7 +126,7 @@ pub fn complete_velocities(
 /// the joint's own equations).
 fn rigid_jacobian(ws: &Workspace, holds: &[Drive]) -> (DMatrix<f64>, Vec<usize>) {
     let m = ws.constraints.g.len();
-    let nb = ws.layout.modes.len();
+    let nb = ws.compiled.layout.modes.len();
     let mut g = DMatrix::zeros(m, 6 * nb);
     for blk in &ws.blocks {
         for s in 0..2 {
@@ -153,7 +153,7 @@ fn rigid_jacobian(ws: &Workspace, holds: &[Drive]) -> (DMatrix<f64>, Vec<usize>)
 /// P = blockdiag(T_b L_b⁻ᵀ): Δ = P y has Δᵀ M_rr Δ = |y|² (M_rr the rigid
 /// 6 × 6 block of each body's mass matrix, body-frame Ṙ, so T_b = diag(A_b, I)).
 fn kinetic_metric(ws: &Workspace) -> Result<DMatrix<f64>, SimError> {
-    let nb = ws.layout.modes.len();
+    let nb = ws.compiled.layout.modes.len();
     let mut p = DMatrix::zeros(6 * nb, 6 * nb);
     for b in 0..nb {
         let m_rr = ws.mass_body[b].view((0, 0), (6, 6)).into_owned();
