@@ -25,7 +25,7 @@ use std::time::{Duration, Instant};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexdyn::dynamics::{
     forward, generalized_forces, saddle_point, update_constraints, update_kinematics_and_mass,
-    Stabilization,
+    Loads, Stabilization,
 };
 use flexdyn::model::Model;
 use flexdyn::sim::{Controls, Simulation};
@@ -111,7 +111,11 @@ fn hot_path(c: &mut Criterion) {
             sim.step(&Controls::NONE).expect("no divergence");
         }
         let Simulation {
-            model, state, ws, ..
+            model,
+            state,
+            ws,
+            commanded,
+            ..
         } = &mut sim;
         let flexdyn::sim::State {
             dynamics: state,
@@ -119,12 +123,13 @@ fn hot_path(c: &mut Criterion) {
             ..
         } = state;
         let stab = Stabilization::None;
-        forward(model, state, lagged, &stab, ws).expect("forward");
+        let mut loads = Loads { lagged, commanded };
+        forward(model, state, &mut loads, &stab, ws).expect("forward");
 
         group.bench_function(format!("mass_and_forces/{name}"), |b| {
             b.iter(|| {
                 update_kinematics_and_mass(model, state, ws).expect("mass");
-                generalized_forces(model, state.t, lagged, ws);
+                generalized_forces(model, state.t, loads.lagged, loads.commanded, ws);
             })
         });
         group.bench_function(format!("constraints/{name}"), |b| {
@@ -147,7 +152,7 @@ fn hot_path(c: &mut Criterion) {
             })
         });
         group.bench_function(format!("forward/{name}"), |b| {
-            b.iter(|| forward(model, state, lagged, &stab, ws).expect("forward"))
+            b.iter(|| forward(model, state, &mut loads, &stab, ws).expect("forward"))
         });
     }
     group.finish();

@@ -40,6 +40,16 @@ use geometric_stiffening::LaggedLoads;
 use joint_coordinates::{joint_coordinate, parent_axis};
 use kinematics::{frame_kinematics, update_body_kinematics};
 use mass_matrix::body_mass_matrix;
+use servo::Setpoint;
+
+/// What the evaluations of a step read besides the point (t, q, v): the
+/// lagged loads of geometric stiffening, which they feed (`forward`), and
+/// the commanded setpoint of each joint (`command` drives), the step's
+/// inputs (from `sim::Controls`; the integrators only pass them on).
+pub struct Loads<'a> {
+    pub lagged: &'a mut LaggedLoads,
+    pub commanded: &'a [Setpoint],
+}
 
 /// How the constraint drift is treated (docs/theory.md §6). Projection acts after
 /// each step (see `integrate::project`); in the evaluation it is `None`.
@@ -84,8 +94,15 @@ pub fn update_kinematics_and_mass(
 }
 
 /// Stage 3: generalized forces f of every effect the scene lists.
-/// `lagged`: v̇ and λ of the previous evaluation (`geometric_stiffening`).
-pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut Workspace) {
+/// `lagged`: v̇ and λ of the previous evaluation (`geometric_stiffening`);
+/// `commanded`: each joint's setpoint (`command` drives; none: zero, servo off).
+pub fn generalized_forces(
+    model: &Model,
+    t: f64,
+    lagged: &LaggedLoads,
+    commanded: &[Setpoint],
+    ws: &mut Workspace,
+) {
     ws.force.as_mut_slice().fill(0.0);
     let effects = model.effects;
     for (b, body) in model.bodies.iter().enumerate() {
@@ -131,7 +148,7 @@ pub fn generalized_forces(model: &Model, t: f64, lagged: &LaggedLoads, ws: &mut 
     }
     let damping = effects.contains(Effect::JointDamping);
     for (ji, joint) in model.joints.iter().enumerate() {
-        let set = ws.commanded[ji];
+        let set = commanded.get(ji).copied().unwrap_or_default();
         // A servo's effort depends on the joint coordinate and rate.
         let servo = match ws.compiled.joint_drive[ji] {
             Some(DriveKind::Command(c)) if c.is_servo() && set.servo => Some(c),
@@ -285,17 +302,24 @@ pub fn update_kinematics_and_constraints(
 /// The right-hand side of the equations of motion at `state`: fills
 ///   `ws.vdot` (v̇) and `ws.lambda` (λ) from
 ///   [M Gᵀ; G 0][v̇; λ] = [f; γ − 2α ġ − β² g]   (Baumgarte terms if chosen),
-/// and keeps them in `lagged` for the next evaluation (`geometric_stiffening`).
+/// and keeps them in `loads.lagged` for the next evaluation (`geometric_stiffening`).
 pub fn forward(
     model: &Model,
     state: &State,
-    lagged: &mut LaggedLoads,
+    loads: &mut Loads<'_>,
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
-    evaluate(model, state, lagged, stabilization, ws)?;
+    evaluate(
+        model,
+        state,
+        loads.lagged,
+        loads.commanded,
+        stabilization,
+        ws,
+    )?;
     if model.effects.contains(Effect::GeometricStiffening) {
-        lagged.record(&ws.vdot, &ws.lambda);
+        loads.lagged.record(&ws.vdot, &ws.lambda);
     }
     Ok(())
 }
@@ -308,18 +332,18 @@ pub fn forward(
 pub fn forward_accelerations(
     model: &Model,
     state: &State,
-    lagged: &mut LaggedLoads,
+    loads: &mut Loads<'_>,
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
     let baumgarte = matches!(stabilization, Stabilization::Baumgarte { .. });
     let Some(mut tree) = ws.articulated.take().filter(|_| !baumgarte) else {
-        return forward(model, state, lagged, stabilization, ws);
+        return forward(model, state, loads, stabilization, ws);
     };
     ws.evaluations += 1;
     let result = update_kinematics_and_mass(model, state, ws);
     if result.is_ok() {
-        generalized_forces(model, state.t, lagged, ws);
+        generalized_forces(model, state.t, loads.lagged, loads.commanded, ws);
         tree.accelerations(model, ws);
     }
     ws.articulated = Some(tree);
@@ -333,22 +357,24 @@ pub fn forward_observing(
     model: &Model,
     state: &State,
     lagged: &LaggedLoads,
+    commanded: &[Setpoint],
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
-    evaluate(model, state, lagged, stabilization, ws)
+    evaluate(model, state, lagged, commanded, stabilization, ws)
 }
 
 fn evaluate(
     model: &Model,
     state: &State,
     lagged: &LaggedLoads,
+    commanded: &[Setpoint],
     stabilization: &Stabilization,
     ws: &mut Workspace,
 ) -> Result<(), DynamicsError> {
     ws.evaluations += 1;
     update_kinematics_and_constraints(model, state, ws)?;
-    generalized_forces(model, state.t, lagged, ws);
+    generalized_forces(model, state.t, lagged, commanded, ws);
     saddle_point::factor_schur_at(ws, state);
     // With M = (T L)(T L)ᵀ and Z = L⁻¹ Tᵀ Gᵀ: w = L⁻¹ Tᵀ f,
     // r = G M⁻¹ f − γ̂ = Zᵀ w − γ̂, S λ = r, v̇ = T L⁻ᵀ (w − Z λ).

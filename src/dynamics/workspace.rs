@@ -15,7 +15,6 @@ use super::friction::FrictionMode;
 use super::kinematics::BodyKinematics;
 use super::kkt::EnvelopeLdl;
 use super::mass_matrix::{body_mass_matrix, BodyMassFactor, DeformedInertia};
-use super::servo::Setpoint;
 use super::Compiled;
 
 /// Where `Workspace::l_inv_gt` and `schur` were last factorised by
@@ -92,8 +91,6 @@ pub struct Workspace {
     /// `Compiled::path`; it gives v̇ without λ: `forward_accelerations`).
     pub articulated: Option<ArticulatedTree>,
     pub constraints: ConstraintValues,
-    /// What `joint_commands` tells each joint (used by `command` drives).
-    pub commanded: Vec<Setpoint>,
     /// Z = L⁻¹ Tᵀ Gᵀ per block and side (dof × rows), M = (T L)(T L)ᵀ the
     /// body's Cholesky factor (see `saddle_point`).
     pub l_inv_gt: Vec<[Option<DMatrix<f64>>; 2]>,
@@ -157,7 +154,6 @@ impl Workspace {
             blocks,
             articulated: compiled.articulated.clone(),
             constraints: ConstraintValues::new(m),
-            commanded: vec![Setpoint::default(); model.joints.len()],
             l_inv_gt,
             schur: compiled.schur.clone(),
             schur_key: SchurKey {

@@ -11,7 +11,7 @@
 
 use nalgebra::DVector;
 
-use crate::dynamics::geometric_stiffening::LaggedLoads;
+use crate::dynamics::Loads;
 use crate::dynamics::{Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -57,7 +57,7 @@ impl Integrator for Abm4 {
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
@@ -65,13 +65,11 @@ impl Integrator for Abm4 {
         self.history_q.rotate_right(1);
         self.history_v.rotate_right(1);
         let (hq, hv) = (&mut self.history_q[0], &mut self.history_v[0]);
-        derivative(model, stabilization, state, lagged, ws, hq, hv)?;
+        derivative(model, stabilization, state, loads, ws, hq, hv)?;
         self.filled = (self.filled + 1).min(4);
         self.counters.accepted += 1;
         if self.filled < 4 {
-            return self
-                .starter
-                .step(model, stabilization, state, lagged, ws, h);
+            return self.starter.step(model, stabilization, state, loads, ws, h);
         }
         let (fq, fv) = (&self.history_q, &self.history_v);
         let p = &mut self.predicted;
@@ -86,7 +84,7 @@ impl Integrator for Abm4 {
             model,
             stabilization,
             &self.predicted,
-            lagged,
+            loads,
             ws,
             &mut self.fq,
             &mut self.fv,

@@ -15,7 +15,7 @@
 
 use nalgebra::DVector;
 
-use crate::dynamics::geometric_stiffening::LaggedLoads;
+use crate::dynamics::Loads;
 use crate::dynamics::{Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -165,7 +165,7 @@ impl Dopri5 {
         &mut self,
         model: &Model,
         stabilization: &Stabilization,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
     ) -> Result<(), IntegrateError> {
         let mut h = self.h_next.min(self.max_step);
@@ -173,7 +173,7 @@ impl Dopri5 {
             for i in 1..7 {
                 self.stage_state(i, h);
                 let (kq, kv) = (&mut self.kq[i], &mut self.kv[i]);
-                derivative(model, stabilization, &self.stage, lagged, ws, kq, kv)?;
+                derivative(model, stabilization, &self.stage, loads, ws, kq, kv)?;
             }
             // self.stage now holds the 5th-order solution (row 7 of A = B).
             let err = self.error_norm(h);
@@ -196,7 +196,7 @@ impl Dopri5 {
                 self.counters.accepted += 1;
                 self.counters.smallest_step = self.counters.smallest_step.min(h);
                 self.h_next = h * factor;
-                return self.start_next_step(model, stabilization, lagged, ws);
+                return self.start_next_step(model, stabilization, loads, ws);
             }
             self.counters.rejected += 1;
             h *= factor;
@@ -216,7 +216,7 @@ impl Dopri5 {
         &mut self,
         model: &Model,
         stabilization: &Stabilization,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
     ) -> Result<(), IntegrateError> {
         if let Stabilization::Projection {
@@ -227,7 +227,7 @@ impl Dopri5 {
             project_positions(model, &mut self.current, ws, tolerance, max_iterations)?;
             project_evaluated_velocities(&mut self.current, ws);
             let (kq, kv) = (&mut self.kq[0], &mut self.kv[0]);
-            return derivative(model, stabilization, &self.current, lagged, ws, kq, kv);
+            return derivative(model, stabilization, &self.current, loads, ws, kq, kv);
         }
         let (k0, k6) = (self.kq.split_at_mut(6), self.kv.split_at_mut(6));
         k0.0[0].copy_from(&k0.1[0]);
@@ -244,7 +244,7 @@ impl Integrator for Dopri5 {
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
@@ -260,7 +260,7 @@ impl Integrator for Dopri5 {
                 self.h_next = h;
             }
             let (kq, kv) = (&mut self.kq[0], &mut self.kv[0]);
-            derivative(model, stabilization, &self.current, lagged, ws, kq, kv)?;
+            derivative(model, stabilization, &self.current, loads, ws, kq, kv)?;
             self.started = true;
         }
         let mut taken = 0u64;
@@ -273,7 +273,7 @@ impl Integrator for Dopri5 {
                     t_out,
                 });
             }
-            self.advance(model, stabilization, lagged, ws)?;
+            self.advance(model, stabilization, loads, ws)?;
             taken += 1;
         }
         let theta = if self.step_size > 0.0 {

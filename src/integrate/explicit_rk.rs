@@ -6,7 +6,7 @@
 
 use nalgebra::DVector;
 
-use crate::dynamics::geometric_stiffening::LaggedLoads;
+use crate::dynamics::Loads;
 use crate::dynamics::{Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -75,7 +75,7 @@ impl Integrator for ExplicitRungeKutta {
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
@@ -94,7 +94,7 @@ impl Integrator for ExplicitRungeKutta {
                 model,
                 stabilization,
                 &self.stage,
-                lagged,
+                loads,
                 ws,
                 &mut self.kq[i],
                 &mut self.kv[i],

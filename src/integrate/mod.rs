@@ -20,7 +20,7 @@ pub use generalized_alpha::GeneralizedAlpha;
 
 use nalgebra::DVector;
 
-use crate::dynamics::geometric_stiffening::LaggedLoads;
+use crate::dynamics::Loads;
 use crate::dynamics::{forward_accelerations, position_rates, Stabilization, State, Workspace};
 use crate::model::Model;
 
@@ -84,13 +84,14 @@ impl Method {
 /// the original would.
 pub trait Integrator {
     /// Advance `state` by h (the method may take smaller internal steps);
-    /// every evaluation feeds `lagged` (`geometric_stiffening`).
+    /// every evaluation reads the commanded setpoints of `loads` and feeds
+    /// its lagged loads (`geometric_stiffening`).
     fn step(
         &mut self,
         model: &Model,
         stabilization: &Stabilization,
         state: &mut State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError>;
@@ -180,12 +181,12 @@ pub fn derivative(
     model: &Model,
     stabilization: &Stabilization,
     state: &State,
-    lagged: &mut LaggedLoads,
+    loads: &mut Loads<'_>,
     ws: &mut Workspace,
     qdot: &mut DVector<f64>,
     vdot: &mut DVector<f64>,
 ) -> Result<(), IntegrateError> {
-    forward_accelerations(model, state, lagged, stabilization, ws)?;
+    forward_accelerations(model, state, loads, stabilization, ws)?;
     position_rates(&ws.compiled.layout, &state.q, &state.v, qdot);
     vdot.copy_from(&ws.vdot);
     Ok(())

@@ -166,7 +166,7 @@ fn run_loop(
         (Err(_), Some(s)) => (s, end),
         // Nothing could be observed: report the state as it is.
         (Err(d), None) => (
-            crate::output::snapshot(&sim.model, &sim.state.dynamics, &sim.ws),
+            crate::output::snapshot(&sim.model, &sim.state.dynamics, &sim.commanded, &sim.ws),
             RunEnd::Diverged(d.message),
         ),
     };

@@ -40,7 +40,7 @@ pub fn guard(
     // The state as the panic left it; if even that cannot be observed,
     // the outputs are finished and the panic goes on (no summary).
     let snap = match catch_unwind(AssertUnwindSafe(|| {
-        crate::output::snapshot(&sim.model, &sim.state.dynamics, &sim.ws)
+        crate::output::snapshot(&sim.model, &sim.state.dynamics, &sim.commanded, &sim.ws)
     })) {
         Ok(snap) => snap,
         Err(_) => resume_unwind(payload),

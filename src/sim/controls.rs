@@ -2,7 +2,8 @@
 //! `Simulation::observe(&Controls)`): what `command`-driven joints are told
 //! to do, one entry per joint index in each vector (the servo law is
 //! `dynamics::servo`). Everything else that evolves lives in `State`; the
-//! workspace only keeps a copy of the controls its last evaluation used.
+//! Simulation keeps the setpoints of the last step (`Simulation::commanded`)
+//! and hands them to the force stage (`dynamics::Loads`).
 
 use crate::dynamics::servo::Setpoint;
 use crate::model::Model;

@@ -16,7 +16,8 @@
 
 use crate::dynamics::friction::FrictionMode;
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
-use crate::dynamics::{forward, update_kinematics_and_mass, Stabilization, Workspace};
+use crate::dynamics::servo::Setpoint;
+use crate::dynamics::{forward, update_kinematics_and_mass, Loads, Stabilization, Workspace};
 use crate::integrate::projection::project_velocities;
 use crate::model::Model;
 
@@ -33,20 +34,26 @@ const AT_REST: f64 = 1e-12;
 pub fn update_modes(
     model: &Model,
     state: &mut State,
+    commanded: &[Setpoint],
     ws: &mut Workspace,
 ) -> Result<bool, SimError> {
     if ws.compiled.friction_blocks.is_empty() {
         return Ok(false);
     }
     state.load_friction(ws);
-    let changed = switch(model, state, ws);
+    let changed = switch(model, state, commanded, ws);
     for (mode, blk) in state.friction.iter_mut().zip(&ws.blocks) {
         *mode = blk.friction;
     }
     changed
 }
 
-fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, SimError> {
+fn switch(
+    model: &Model,
+    state: &mut State,
+    commanded: &[Setpoint],
+    ws: &mut Workspace,
+) -> Result<bool, SimError> {
     let State {
         dynamics: state,
         lagged_loads,
@@ -90,7 +97,11 @@ fn switch(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<bool, 
         return Ok(changed);
     }
     // The holding efforts at this state.
-    forward(model, state, lagged_loads, &Stabilization::None, ws)?;
+    let mut loads = Loads {
+        lagged: lagged_loads,
+        commanded,
+    };
+    forward(model, state, &mut loads, &Stabilization::None, ws)?;
     for k in 0..ws.compiled.friction_blocks.len() {
         let i = ws.compiled.friction_blocks[k];
         let blk = &ws.blocks[i];

@@ -25,9 +25,10 @@ use std::sync::Arc;
 use crate::dynamics::energy::energy;
 use crate::dynamics::frequency::highest_frequency;
 use crate::dynamics::geometric_stiffening::LaggedLoads;
+use crate::dynamics::servo::Setpoint;
 use crate::dynamics::{
     forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
-    update_kinematics_and_mass, Compiled, DynamicsError, Stabilization, Workspace,
+    update_kinematics_and_mass, Compiled, DynamicsError, Loads, Stabilization, Workspace,
 };
 use crate::integrate::projection::{project_evaluated_velocities, project_positions, project_tree};
 use crate::integrate::{integrator_for, Method};
@@ -76,6 +77,10 @@ pub struct Simulation {
     pub model: Model,
     /// The model's topology and solver path, built once (`dynamics::Compiled`).
     pub compiled: Arc<Compiled>,
+    /// The setpoint of each joint from the controls of the last step or
+    /// observation, handed to the force stage (`dynamics::Loads`); a change
+    /// is a discontinuous input for the integrator.
+    pub commanded: Vec<Setpoint>,
     pub config: SolverConfig,
     /// Everything that evolves (a clone is a snapshot: see `State`).
     pub state: State,
@@ -123,7 +128,8 @@ impl Simulation {
             friction: ws.blocks.iter().map(|b| b.friction).collect(),
             integrator,
         };
-        friction::update_modes(&model, &mut state, &mut ws)?;
+        let commanded = vec![Setpoint::default(); model.joints.len()];
+        friction::update_modes(&model, &mut state, &commanded, &mut ws)?;
         let highest_frequency = highest_frequency(&model, &state.dynamics, &mut ws)?;
         update_kinematics_and_mass(&model, &state.dynamics, &mut ws)?;
         let e0 = energy(&model, &state.dynamics, &ws).total();
@@ -146,6 +152,7 @@ impl Simulation {
             initial_warnings,
             model,
             compiled,
+            commanded,
             config,
             state,
             ws,
@@ -210,10 +217,10 @@ impl Simulation {
         self.joints.reset();
     }
 
-    /// Take the commands of `controls` into the workspace's copy; a changed
-    /// value is a discontinuous input for the integrator.
+    /// Take the commands of `controls` as the setpoints the force stage
+    /// reads; a changed value is a discontinuous input for the integrator.
     fn apply_controls(&mut self, controls: &Controls) {
-        for (joint, held) in self.ws.commanded.iter_mut().enumerate() {
+        for (joint, held) in self.commanded.iter_mut().enumerate() {
             let set = controls.setpoint(joint);
             if *held != set {
                 *held = set;
@@ -240,8 +247,12 @@ impl Simulation {
             integrator,
             ..
         } = &mut self.state;
+        let mut loads = Loads {
+            lagged: lagged_loads,
+            commanded: &self.commanded,
+        };
         let result = integrator
-            .step(&self.model, &stab, dynamics, lagged_loads, &mut self.ws, h)
+            .step(&self.model, &stab, dynamics, &mut loads, &mut self.ws, h)
             .map(|()| {
                 // t = t₀ + n h, free of accumulated round-off.
                 dynamics.t = t0 + steps as f64 * h;
@@ -278,7 +289,7 @@ impl Simulation {
             // Mode switches may project the velocities and evaluate again.
             evaluated = false;
         }
-        match friction::update_modes(&self.model, &mut self.state, &mut self.ws) {
+        match friction::update_modes(&self.model, &mut self.state, &self.commanded, &mut self.ws) {
             Ok(true) => self.state.integrator.restart(),
             Ok(false) => {}
             Err(message) => return Err(self.divergence(message)),
@@ -311,7 +322,7 @@ impl Simulation {
             .stability_estimate()
             .filter(|e| e.exceeded)
             .map_or_else(
-                || divergence::likely_cause(&self.model, &self.ws.commanded, self.config.step),
+                || divergence::likely_cause(&self.model, &self.commanded, self.config.step),
                 |e| e.message,
             );
         let t = self.state.dynamics.t;
@@ -392,13 +403,14 @@ impl Simulation {
             &self.model,
             &state.dynamics,
             &state.lagged_loads,
+            &self.commanded,
             &stab,
             &mut self.ws,
         );
         if let Err(m) = observed {
             return Err(self.divergence(m));
         }
-        let mut snap = snapshot(&self.model, &self.state.dynamics, &self.ws);
+        let mut snap = snapshot(&self.model, &self.state.dynamics, &self.commanded, &self.ws);
         self.joints.unwrap(&self.model, &mut snap);
         Ok(snap)
     }

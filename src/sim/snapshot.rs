@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Point3, Rotation3, UnitQuaternion, Vector3};
 use crate::dynamics::energy::{energy, Energy};
 use crate::dynamics::joint_coordinates::joint_coordinate_at;
 use crate::dynamics::kinematics::frame_kinematics;
-use crate::dynamics::servo::servo_effort;
+use crate::dynamics::servo::{servo_effort, Setpoint};
 use crate::dynamics::{State, Workspace};
 use crate::model::{DriveKind, JointKind, Model};
 
@@ -82,8 +82,8 @@ pub struct Snapshot {
 }
 
 /// Observe the state. `ws` must hold the kinematics, constraints and λ of a
-/// `dynamics::forward` call at this state.
-pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
+/// `dynamics::forward` call at this state with the setpoints `commanded`.
+pub fn snapshot(model: &Model, state: &State, commanded: &[Setpoint], ws: &Workspace) -> Snapshot {
     let mut joints = Vec::new();
     for (ji, joint) in model.joints.iter().enumerate() {
         let Some((position, velocity)) = joint_coordinate_at(model, ws, ji) else {
@@ -96,7 +96,7 @@ pub fn snapshot(model: &Model, state: &State, ws: &Workspace) -> Snapshot {
                 &drive,
                 joint.limit.as_ref(),
                 joint.kind != JointKind::Prismatic,
-                &ws.commanded[ji],
+                &commanded.get(ji).copied().unwrap_or_default(),
                 position,
                 velocity,
             ),

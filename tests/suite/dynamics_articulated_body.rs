@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use flexdyn::dynamics::{forward, forward_accelerations, SolverPath, Stabilization};
+use flexdyn::dynamics::{forward, forward_accelerations, Loads, SolverPath, Stabilization};
 use flexdyn::integrate::Method;
 use flexdyn::model::{
     Attachment, Drive, DriveKind, Effect, EffectSet, JointKind, Model, Signal, SpringDamper,
@@ -127,23 +127,14 @@ fn largest_difference(model: Model, rates: &[(usize, f64)]) -> f64 {
         }
         let s = &mut sim.state;
         let none = Stabilization::None;
-        forward(
-            &sim.model,
-            &s.dynamics,
-            &mut s.lagged_loads,
-            &none,
-            &mut sim.ws,
-        )
-        .expect("saddle point");
+        let mut loads = Loads {
+            lagged: &mut s.lagged_loads,
+            commanded: &sim.commanded,
+        };
+        forward(&sim.model, &s.dynamics, &mut loads, &none, &mut sim.ws).expect("saddle point");
         let saddle = sim.ws.vdot.clone();
-        forward_accelerations(
-            &sim.model,
-            &s.dynamics,
-            &mut s.lagged_loads,
-            &none,
-            &mut sim.ws,
-        )
-        .expect("tree");
+        forward_accelerations(&sim.model, &s.dynamics, &mut loads, &none, &mut sim.ws)
+            .expect("tree");
         let scale = saddle.amax().max(1.0);
         worst = worst.max((&sim.ws.vdot - &saddle).amax() / scale);
     }

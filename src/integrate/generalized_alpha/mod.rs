@@ -33,11 +33,10 @@ use parameters::Parameters;
 
 use nalgebra::DVector;
 
-use crate::dynamics::geometric_stiffening::LaggedLoads;
 use crate::dynamics::saddle_point::{add_gt_times, mass_times};
 use crate::dynamics::{
     forward, generalized_forces, update_constraints, update_kinematics_and_mass, DynamicsError,
-    Stabilization, State, Workspace,
+    Loads, Stabilization, State, Workspace,
 };
 use crate::model::{Effect, Model};
 
@@ -132,10 +131,10 @@ impl GeneralizedAlpha {
         &mut self,
         model: &Model,
         state: &State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
     ) -> Result<(), DynamicsError> {
-        forward(model, state, lagged, &Stabilization::None, ws)?;
+        forward(model, state, loads, &Stabilization::None, ws)?;
         self.vdot.copy_from(&ws.vdot);
         self.a.copy_from(&ws.vdot);
         self.lambda.copy_from(&ws.lambda);
@@ -175,7 +174,7 @@ impl GeneralizedAlpha {
         &mut self,
         model: &Model,
         state: &mut State,
-        lagged: &LaggedLoads,
+        loads: &Loads<'_>,
         ws: &mut Workspace,
         (h, t_new): (f64, f64),
         fresh: bool,
@@ -208,7 +207,7 @@ impl GeneralizedAlpha {
             if let Err(e) = update_kinematics_and_mass(model, state, ws) {
                 return Err(failure(k, ws, &self.residual, e.into()));
             }
-            generalized_forces(model, t_new, lagged, ws);
+            generalized_forces(model, t_new, loads.lagged, loads.commanded, ws);
             update_constraints(model, t_new, ws);
             // r_q = M v̇ + Gᵀλ − f
             mass_times(ws, &self.vdot_new, &mut self.residual);
@@ -310,19 +309,19 @@ impl Integrator for GeneralizedAlpha {
         model: &Model,
         _stabilization: &Stabilization,
         state: &mut State,
-        lagged: &mut LaggedLoads,
+        loads: &mut Loads<'_>,
         ws: &mut Workspace,
         h: f64,
     ) -> Result<(), IntegrateError> {
         if !self.started {
-            self.start(model, state, lagged, ws)?;
+            self.start(model, state, loads, ws)?;
         }
         let t_start = state.t;
         self.q_start.copy_from(&state.q);
         self.v_start.copy_from(&state.v);
         let mut fresh = self.stale || self.matrix.step != h;
         let slowest = loop {
-            match self.newton(model, state, lagged, ws, (h, t_start + h), fresh) {
+            match self.newton(model, state, loads, ws, (h, t_start + h), fresh) {
                 Ok(slowest) => break slowest,
                 Err(_) if !fresh => {
                     self.counters.rejected += 1;
@@ -358,7 +357,7 @@ impl Integrator for GeneralizedAlpha {
         if model.effects.contains(Effect::GeometricStiffening) {
             // The Newton iterations do not call `forward`: the lagged loads
             // of the next step are those of this converged one.
-            lagged.record(&self.vdot, &self.lambda);
+            loads.lagged.record(&self.vdot, &self.lambda);
         }
         self.counters.accepted += 1;
         self.counters.smallest_step = self.counters.smallest_step.min(h);
