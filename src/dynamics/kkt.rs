@@ -47,6 +47,24 @@ pub struct EnvelopeLdl {
     d: Vec<f64>,
     /// 1/D, 0 for dropped equations.
     inv_d: Vec<f64>,
+    /// The nonzero entries of L below the diagonal by rows, columns in
+    /// `l_cols` (ascending within a row) and values in `l_vals`: row i is
+    /// `l_start[i]..l_start[i + 1]`. Filled by factor() for the solves
+    /// (about half of a planar mechanism's envelope stays exactly zero);
+    /// while a row is factorised they hold its nonzero u_ik.
+    l_cols: Vec<usize>,
+    l_vals: Vec<f64>,
+    l_start: Vec<usize>,
+    /// The same entries by columns (rows ascending): column k is
+    /// `col_start[k]..col_start[k] + col_len[k]` of `col_rows`/`col_vals`,
+    /// room for every row whose envelope reaches k.
+    col_rows: Vec<usize>,
+    col_vals: Vec<f64>,
+    col_start: Vec<usize>,
+    col_len: Vec<usize>,
+    /// Σ_k u_ik l_jk accumulated per column j of the row being factorised
+    /// (zero between rows).
+    acc: Vec<f64>,
     /// Dropped pivots in the last factorisation.
     pub dropped: usize,
 }
@@ -86,6 +104,21 @@ impl EnvelopeLdl {
             start.push(len);
             len += i - e + 1;
         }
+        // Column k holds the rows i > k with env[i] ≤ k.
+        let mut col_count = vec![0; n];
+        for (i, &e) in env.iter().enumerate() {
+            for c in &mut col_count[e..i] {
+                *c += 1;
+            }
+        }
+        let col_start = col_count
+            .iter()
+            .scan(0, |next, &c| {
+                let s = *next;
+                *next += c;
+                Some(s)
+            })
+            .collect();
         EnvelopeLdl {
             position,
             cycle_leaders,
@@ -94,6 +127,14 @@ impl EnvelopeLdl {
             a: vec![0.0; len],
             d: vec![0.0; n],
             inv_d: vec![0.0; n],
+            l_cols: vec![0; len],
+            l_vals: vec![0.0; len],
+            col_rows: vec![0; len],
+            col_vals: vec![0.0; len],
+            col_start,
+            col_len: vec![0; n],
+            acc: vec![0.0; n],
+            l_start: vec![0; n + 1],
             dropped: 0,
         }
     }
@@ -139,45 +180,89 @@ impl EnvelopeLdl {
         Some(&mut self.a[o..o + len])
     }
 
-    /// The stored part of row i below the diagonal, columns env[i]..i.
-    fn row(&self, i: usize) -> &[f64] {
-        &self.a[self.start[i]..self.start[i] + i - self.env[i]]
-    }
-
     /// A = L D Lᵀ inside the envelope, dropping dependent pivots. Row by row:
     ///   u_ij = a_ij − Σ_{k<j} u_ik l_jk   (u_ij = l_ij d_j),
     ///   l_ij = u_ij / d_j,  d_i = a_ii − Σ_{k<i} u_ik l_ik.
+    /// Only nonzero terms are formed: once u_ik is known it is scattered,
+    /// u_ik l_jk into `acc[j]`, over the nonzero entries of column k of L;
+    /// each `acc[j]` receives its terms in ascending k, the order of the
+    /// sum above, and a skipped term is an exact zero, so every u_ij and
+    /// d_i is the one of the sum over the whole envelope, bit for bit. About
+    /// half of a planar mechanism's envelope stays exactly zero, and the
+    /// work goes with the nonzero products.
     pub fn factor(&mut self) {
         let n = self.env.len();
-        self.dropped = 0;
+        let Self {
+            env,
+            start,
+            a,
+            d,
+            inv_d,
+            l_cols,
+            l_vals,
+            l_start,
+            col_rows,
+            col_vals,
+            col_start,
+            col_len,
+            acc,
+            dropped,
+            ..
+        } = self;
+        *dropped = 0;
+        col_len.fill(0);
+        let mut count = 0;
         for i in 0..n {
-            let (ei, si) = (self.env[i], self.start[i]);
-            for j in ei..i {
-                let (ej, sj) = (self.env[j], self.start[j]);
-                let lo = ei.max(ej);
-                let (before, row_i) = self.a.split_at_mut(si);
-                let row_j = &before[sj + lo - ej..sj + j - ej];
-                let u = &row_i[lo - ei..j - ei];
-                let s: f64 = u.iter().zip(row_j).map(|(a, b)| a * b).sum();
-                row_i[j - ei] -= s;
+            let (ei, si) = (env[i], start[i]);
+            let row0 = count;
+            l_start[i] = row0;
+            let row_i = &mut a[si..si + i + 1 - ei];
+            for (j, a_ij) in (ei..i).zip(row_i.iter_mut()) {
+                let u = *a_ij - acc[j];
+                acc[j] = 0.0;
+                *a_ij = u;
+                if u == 0.0 {
+                    continue;
+                }
+                l_cols[count] = j;
+                l_vals[count] = u;
+                count += 1;
+                let c = col_start[j]..col_start[j] + col_len[j];
+                for (&r, &l) in col_rows[c.clone()].iter().zip(&col_vals[c]) {
+                    acc[r] += u * l;
+                }
             }
-            let diag = self.a[si + i - ei];
+            let diag = row_i[i - ei];
             let mut s = diag;
-            for k in ei..i {
-                let u = self.a[si + k - ei];
-                let l = u * self.inv_d[k];
+            // l_ik = u_ik / d_k; the columns of dropped pivots (l = 0) leave
+            // the lists.
+            let mut kept = row0;
+            for t in row0..count {
+                let (k, u) = (l_cols[t], l_vals[t]);
+                let l = u * inv_d[k];
                 s -= u * l;
-                self.a[si + k - ei] = l;
+                row_i[k - ei] = l;
+                if l != 0.0 {
+                    l_cols[kept] = k;
+                    l_vals[kept] = l;
+                    kept += 1;
+                    let slot = col_start[k] + col_len[k];
+                    col_rows[slot] = i;
+                    col_vals[slot] = l;
+                    col_len[k] += 1;
+                }
             }
+            count = kept;
             if s > PIVOT_TOLERANCE * diag.abs() && s > 0.0 {
-                self.d[i] = s;
-                self.inv_d[i] = 1.0 / s;
+                d[i] = s;
+                inv_d[i] = 1.0 / s;
             } else {
-                self.d[i] = 0.0;
-                self.inv_d[i] = 0.0;
-                self.dropped += 1;
+                d[i] = 0.0;
+                inv_d[i] = 0.0;
+                *dropped += 1;
             }
         }
+        l_start[n] = count;
     }
 
     /// Whether equation i was dropped as dependent in the last factorisation.
@@ -224,23 +309,32 @@ impl EnvelopeLdl {
         }
     }
 
-    /// The solve in the factorised order.
+    /// The solve in the factorised order, over the nonzero entries of L
+    /// (the skipped terms are exact zeros).
     fn solve_factorised(&self, x: &mut [f64]) {
         let n = self.env.len();
         for i in 0..n {
-            let ei = self.env[i];
-            let s: f64 = self.row(i).iter().zip(&x[ei..i]).map(|(l, x)| l * x).sum();
+            let (cols, vals) = self.l_row(i);
+            let s: f64 = cols.iter().zip(vals).map(|(&k, &l)| l * x[k]).sum();
             x[i] -= s;
         }
         for (xi, inv) in x.iter_mut().zip(&self.inv_d) {
             *xi *= inv;
         }
         for i in (0..n).rev() {
-            let (ei, xi) = (self.env[i], x[i]);
-            for (xk, l) in x[ei..i].iter_mut().zip(self.row(i)) {
-                *xk -= l * xi;
+            let xi = x[i];
+            let (cols, vals) = self.l_row(i);
+            for (&k, &l) in cols.iter().zip(vals) {
+                x[k] -= l * xi;
             }
         }
+    }
+
+    /// Columns and values of the nonzero entries of row i of L below the
+    /// diagonal.
+    fn l_row(&self, i: usize) -> (&[usize], &[f64]) {
+        let r = self.l_start[i]..self.l_start[i + 1];
+        (&self.l_cols[r.clone()], &self.l_vals[r])
     }
 }
 
