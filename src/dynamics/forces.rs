@@ -32,24 +32,36 @@ pub fn add_quadratic_velocity(
         let mut n = nalgebra::Matrix3::zeros();
         for k in 0..3 {
             for l in 0..3 {
-                n[(l, k)] = inertia.c_kl[k][l].dot(pd);
+                n[(l, k)] = inertia.c_kl(k, l).dot(pd);
             }
         }
         let trace_c = n.trace();
         h_th += 2.0 * (w * trace_c - n * w);
-        let mut h_f = f.rows_mut(6, pd.len());
+        let nm = pd.len();
+        let mut f_f = f.rows_mut(6, nm);
+        let f_f = f_f.as_mut_slice();
+        // f_f −= Σ_kl (ω_k ω_l − δ_kl |ω̄|²) C_lk.
         let w2 = w.norm_squared();
         for k in 0..3 {
             for l in 0..3 {
-                h_f.axpy(-w[k] * w[l], &inertia.c_kl[l][k], 1.0);
+                let a = w[k] * w[l] - if k == l { w2 } else { 0.0 };
+                for (fi, ci) in f_f.iter_mut().zip(inertia.c_kl_slice(l, k)) {
+                    *fi -= a * ci;
+                }
             }
-            h_f.axpy(w2, &inertia.c_kl[k][k], 1.0);
         }
-        // ε_kij ω_i S_kj: for each k the two cyclic terms (i, j) = (k+1, k+2), (k+2, k+1).
-        for k in 0..3 {
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-            h_f.gemv(-2.0 * w[i], &ig.s_kl[k][j], pd, 1.0);
-            h_f.gemv(2.0 * w[j], &ig.s_kl[k][i], pd, 1.0);
+        // h_f ∋ 2 Σ_kij ε_kij ω_i S_kj ṗ = −2 Σ_i ω_i G_i ṗ with the constant
+        // G_i = S_{i+1,i+2} − S_{i+2,i+1} (`DeformedInertia::coriolis`),
+        // column by column: f_f += Σ_ib G_i[:, b] (2 ω_i ṗ_b).
+        if nm > 0 {
+            for (wi, g) in w.iter().zip(&inertia.coriolis) {
+                for (col, pb) in g.as_slice().chunks_exact(nm).zip(pd.iter()) {
+                    let a = 2.0 * wi * pb;
+                    for (fi, gi) in f_f.iter_mut().zip(col) {
+                        *fi += a * gi;
+                    }
+                }
+            }
         }
     }
     let h_r = bk.rotation * h_r_body;

@@ -37,7 +37,7 @@ use constraints::evaluate_constraints;
 use geometric_stiffening::LaggedLoads;
 use joint_coordinates::{joint_coordinate, parent_axis};
 use kinematics::{frame_kinematics, update_body_kinematics};
-use mass_matrix::body_mass_matrix;
+use mass_matrix::update_body_mass_matrix;
 
 /// How the constraint drift is treated (docs/theory.md §6). Projection acts after
 /// each step (see `integrate::project`); in the evaluation it is `None`.
@@ -70,8 +70,8 @@ pub fn update_kinematics_and_mass(
             continue;
         }
         ws.inertia[b].update(body, &ws.bodies[b].p);
-        body_mass_matrix(body, &ws.inertia[b], &mut ws.mass_body[b]);
-        if !ws.mass_factor[b].factor(&ws.mass_body[b]) {
+        update_body_mass_matrix(&ws.inertia[b], &mut ws.mass_body[b]);
+        if !ws.mass_factor[b].factor_unit_modal(&ws.mass_body[b]) {
             return Err(DynamicsError::MassNotPositiveDefinite {
                 link: body.name.clone(),
                 amplitude: ws.bodies[b].p.amax(),
