@@ -207,9 +207,9 @@ fn series(r: &Run) -> Vec<(f64, f64, f64)> {
 // 5.09e-5 m (18.6 % of the 0.2738 mm peak). The deflection error grows
 // with time: a phase drift of the 73 Hz vibration (flexdyn 73.17 Hz, the
 // chain 73.25 Hz), the same with 4 and 8 in-plane modes (so not modal
-// truncation) and larger than the reference's error; left open (reported).
-// Without `deformation_inertia` the history is 2.3e-5 m off, nearer: the
-// bound is not tight enough to tell that model error apart. A rigid
+// truncation) and larger than the reference's error: the default effects
+// leave out the geometric stiffness that the chain has built in (the test
+// below, which adds it and bounds the history to 2e-5 m). A rigid
 // pendulum misses the deflection by its peak, 2.74e-4 m, and a line mass
 // the chord by 1.4e-4 rad. Bounds: 6e-5 m and 2.5e-5 rad.
 #[test]
@@ -227,5 +227,56 @@ fn eight_modes_follow_the_hencky_chain_deflection_history() {
     assert!(
         peak > 4.0 * 6e-5,
         "a rigid pendulum would pass: peak {peak:.3e} m"
+    );
+}
+
+// What the deflection drift was (issue 15): flexdyn's default effects carry
+// the deformation inertia, whose −ω² M part softens the bending under the
+// swing, but not the geometric stiffness of the axial tension (gravity and
+// the swing's centrifugal load) that the geometrically exact Hencky chain
+// has built in: the two belong together (docs/theory.md §7). Measured
+// (8 in-plane modes, rk4 at 1e-4 s; history errors against the chain):
+//   deformation_inertia + geometric_stiffening: 73.256 Hz, deflection
+//     1.25e-5 m, chord 3.2e-6 rad;
+//   default (no stiffening):                    73.222 Hz, 5.37e-5 m, 1.40e-5 rad;
+//   no deformation_inertia, no stiffening:      73.260 Hz, 2.68e-5 m, 4.35e-5 rad;
+//   stiffening, no deformation_inertia:         73.302 Hz, 3.29e-5 m, 4.46e-5 rad.
+// The chain's frequency by the same counter on its 1 ms grid is 73.298 Hz,
+// quantised by the grid to about ±0.1 Hz, so the frequency cannot tell these
+// models apart (they differ by 0.08 Hz at most); the deflection history,
+// which integrates the phase over 73 periods, can. With both effects flexdyn
+// is within the chain's own error (1.6e-5 m, the change of its Richardson
+// extrapolation); the bound 2e-5 m is that error plus a quarter, and every
+// model above without both effects fails it (the nearest by 2.68e-5 m), as
+// the chord bound 1e-5 rad fails the runs without deformation inertia.
+#[test]
+fn with_geometric_stiffening_the_deflection_history_follows_the_hencky_chain() {
+    use flexdyn::model::Effect;
+    let variant = |add: &[Effect], drop: &[Effect]| {
+        let mut model = common::flexible_pendulum_in_plane(8);
+        for &e in add {
+            model.effects.insert(e);
+        }
+        for &e in drop {
+            model.effects.remove(e);
+        }
+        let r = run(model);
+        let (f, _) = frequency_and_peak(&r.deflection);
+        let (deflection, chord, _) = history_errors(&series(&r));
+        println!("{add:?} without {drop:?}: {f:.4} Hz, deflection history {deflection:.3e} m, chord {chord:.3e} rad");
+        (deflection, chord)
+    };
+    let (deflection, chord) = variant(&[Effect::GeometricStiffening], &[]);
+    assert!(deflection < 2e-5, "deflection history {deflection:.3e} m");
+    assert!(chord < 1e-5, "chord history {chord:.3e} rad");
+    let (deflection, _) = variant(&[], &[Effect::DeformationInertia]);
+    assert!(
+        deflection > 2e-5,
+        "without deformation_inertia: {deflection:.3e} m would pass"
+    );
+    let (deflection, _) = variant(&[], &[]);
+    assert!(
+        deflection > 2e-5,
+        "without geometric_stiffening: {deflection:.3e} m would pass"
     );
 }

@@ -23,12 +23,18 @@ pub(crate) struct Run {
 /// `effects`, integrated by `integrator` at `step` (a divisor or a
 /// multiple of 0.05 s), sampled every 0.05 s or every step if longer.
 pub(crate) fn run_with(omega: f64, effects: &str, integrator: &str, step: f64) -> Run {
-    let overrides = vec![
+    run_overriding(omega, effects, integrator, step, &[])
+}
+
+/// `run_with` with further scene overrides (`extra`, e.g. `modes=12`).
+fn run_overriding(omega: f64, effects: &str, integrator: &str, step: f64, extra: &[&str]) -> Run {
+    let mut overrides = vec![
         format!("solver.integrator={integrator}"),
         format!("solver.step={step}"),
         format!("drives.hub_joint={{position: {{spin_up: {{omega: {omega}, ramp_time: 15.0}}}}}}"),
         format!("effects={effects}"),
     ];
+    overrides.extend(extra.iter().map(|e| e.to_string()));
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/scenes/spin_up_beam.yaml");
     let loaded = load_scene(&path, &overrides).expect("scene loads");
     let config = loaded.scene.solver.config();
@@ -132,16 +138,16 @@ fn check_with_stiffening(omega: f64, ramp_tol: f64, after_tol: Option<f64>) {
 //   ω = 4:  1.84e-3 of 0.4001 m;  0.144 mm after the ramp (reference ±4.08 mm)
 //   ω = 6:  5.07e-3 of 0.5737 m;  0.732 mm                 (±3.65 mm)
 //   ω = 10: 1.72e-2 of 0.8579 m;  6.43 mm                  (±6.38 mm)
-// The ramp error grows roughly as Ω² to Ω^2.5, as the terms a first-order
-// stiffening model drops would; the tolerances are about twice the
-// measured differences. After the ramp at ω = 10 the N = 40/80 reference
-// (good to 0.14 mm; the former 20/40 one was within 0.14 mm of it) settles
-// it: flexdyn is off by as much as the vibration itself (out of phase), so
-// only that is asserted (below 1.5 × the reference's ±6.38 mm, which a
-// diverging or undamped-growing run would fail). Not the step: rk4 at 1e-3
-// s is far below its limit (0.119 s) for these 4 modes. Modal truncation or
-// the first-order stiffening model remain (see tests/README.md). Without
-// geometric stiffening the run diverges (the test below).
+// The ramp error grows with Ω; at ω = 10 it is mostly truncation too (12
+// modes: 2.08e-3, the first-order model's own limit, see below). The
+// tolerances are about twice the measured differences. After the ramp at ω = 10 the N = 40/80 reference
+// (good to 0.14 mm) shows flexdyn's 4 modes off by as much as the vibration
+// itself (out of phase). That is modal truncation (the tests below: the
+// first-order model with the same 2 in-plane modes misses the chain by the
+// same 6.430 mm, and 12 modes by 0.080 mm), so the bound after the ramp is
+// that truncation plus the chain's own error, 6.43 + 0.14 → 6.6 mm. Not the
+// step: rk4 at 1e-3 s is far below its limit (0.119 s) for these 4 modes.
+// Without geometric stiffening the run diverges (the test below).
 
 #[test]
 fn omega_4_with_geometric_stiffening() {
@@ -155,7 +161,7 @@ fn omega_6_with_geometric_stiffening() {
 
 #[test]
 fn omega_10_with_geometric_stiffening() {
-    check_with_stiffening(10.0, 3e-2, Some(9.5e-3));
+    check_with_stiffening(10.0, 3e-2, Some(6.6e-3));
 }
 
 /// Linear FFRF without geometric stiffening softens the beam as it spins up
@@ -189,4 +195,94 @@ fn advisor_warns_about_missing_geometric_stiffening() {
         without[0]
     );
     assert!(warnings("[elasticity, deformation_inertia, geometric_stiffening]").is_empty());
+}
+
+/// tests/data/spin_up_first_order.csv: the Ω = 10 tip history of the
+/// first-order stiffening model with `modes` in-plane modes (2, 4, 6, 8).
+fn first_order(modes: usize) -> Vec<(f64, f64)> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/spin_up_first_order.csv");
+    let text = std::fs::read_to_string(&path).expect("tests/data/spin_up_first_order.csv");
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == format!("y_modes_{modes}"))
+        .unwrap_or_else(|| panic!("no column for {modes} modes: {header:?}"));
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().expect("number")).collect();
+            (v[0], v[col])
+        })
+        .collect()
+}
+
+fn omega_10_with(modes: usize) -> Run {
+    let m = format!("modes={modes}");
+    let r = run_overriding(
+        10.0,
+        "[elasticity, deformation_inertia, geometric_stiffening]",
+        "rk4",
+        1e-3,
+        &[m.as_str()],
+    );
+    assert!(r.diverged.is_none(), "{modes} modes: {:?}", r.diverged);
+    r
+}
+
+// What limits Ω = 10 (issue 15): tests/data/spin_up_first_order.py
+// integrates the first-order stiffening model of docs/theory.md §7 (linear
+// FFRF, centrifugal softening −Ω² M, K_G of the undeformed beam's
+// centrifugal tension) independently of flexdyn (its own Hermite FE on 80
+// elements, 2–8 in-plane modes, DOP853 at 1e-10). flexdyn's 3-D sets of 4,
+// 8 and 12 modes hold 2, 4 and 6 in-plane bending modes (the square section
+// pairs them) and follow that model with as many modes to 1.4e-7, 5.6e-7
+// and 8.6e-7 m over the 20 s (flexdyn's 20-element mesh, rk4 at 1e-3 s);
+// the bound 2e-6 m is 2.3e-6 of the 0.86 m amplitude. Known wrong models
+// miss it by far more: K_G 1 % too large by 1.5e-2 m, no centrifugal
+// softening by 0.47 m (measured with the script's model, 6 modes).
+//
+// Against the exact Hencky chain the first-order model converges with the
+// mode count after the ramp (2, 4, 6, 8 modes: 6.43, 0.61, 0.080, 0.026 mm,
+// the chain itself good to 0.137 mm): the 6.43 mm of the scene's 4 modes
+// are modal truncation. During the ramp it converges to 1.80e-3 m (2.1e-3
+// of the amplitude; minimum −0.85966 m against −0.85786 m): the first-order
+// model's own error at 8.6 % tip deflection, the terms of order (w/L)²
+// that it drops, which no mode count removes.
+
+/// flexdyn equals the first-order stiffening model mode for mode.
+#[test]
+fn omega_10_equals_the_first_order_model_at_each_mode_count() {
+    for (modes, in_plane) in [(4usize, 2usize), (8, 4), (12, 6)] {
+        let r = omega_10_with(modes);
+        let model = first_order(in_plane);
+        let mut worst = 0.0f64;
+        for &(t, y) in &r.history {
+            let i = (t / 0.05).round() as usize;
+            assert!((model[i].0 - t).abs() < 1e-9, "time {t} vs {}", model[i].0);
+            worst = worst.max((y - model[i].1).abs());
+        }
+        println!("ω = 10, {modes} modes vs the first-order model with {in_plane}: {worst:.3e} m");
+        assert!(
+            worst < 2e-6,
+            "{modes} modes: {worst:.3e} m from the first-order model"
+        );
+    }
+}
+
+/// With 12 modes (6 in the plane) Ω = 10 follows the exact chain after the
+/// ramp to 0.080 mm (bound 0.25 mm: the chain's own 0.137 mm plus the
+/// first-order model's 6-mode truncation, 0.080 mm); the scene's 4 modes
+/// miss by 6.43 mm. During the ramp 2.08e-3 of the amplitude (bound 3e-3:
+/// the first-order model's limit, 2.1e-3, see above); 4 modes 1.72e-2.
+#[test]
+fn omega_10_with_twelve_modes_follows_the_chain_after_the_ramp() {
+    let r = omega_10_with(12);
+    let (ramp, after, amplitude, after_amp) = errors(&r, 10.0);
+    println!(
+        "ω = 10, 12 modes: ramp error {ramp:.3e} of {amplitude:.4} m; after the ramp {:.3} mm (reference ±{:.3} mm)",
+        after * 1e3,
+        after_amp * 1e3
+    );
+    assert!(ramp < 3e-3, "ramp error {ramp:.3e}");
+    assert!(after < 0.25e-3, "after the ramp {:.3} mm", after * 1e3);
 }
