@@ -29,10 +29,18 @@ chord angle, x the block position; constraints
   g2 = x - L1 cos(theta) - (L2 + u(L2)) cos(phi) = 0.
 Equations of motion by d'Alembert on the exact planar kinematics of the
 floating frame, r(xi) = A(t) + R(phi) s(xi), s = (xi + u, w):
-  M(p) p'' = -int rho A L^T (-phi'^2 s + 2 phi' J S q' + R^T A'') dxi - K q - G^T lambda,
+  M(p) p'' = -int rho A L^T (-phi'^2 s + 2 phi' J S q' + R^T A'') dxi - dU/dq - G^T lambda,
 with L = [J s, S] the velocity map, J the 90 degree rotation, S the Ritz
-functions, K the axial and bending stiffness; integrals by 200-point
-Gauss-Legendre quadrature (exact to round-off for these sines). The index-1
+functions, and the strain energy of the von Karman strain (axial strain
+eps = u' + w'^2/2, exact to second order in the rotation of the section):
+  U = 1/2 int EA eps^2 + EI w''^2 dxi,
+  dU/da_i = int N du_i dxi,  dU/db_i = int (N w' dw_i + EI w'' ddw_i) dxi,  N = EA eps,
+so that the axial force N(x, t), whatever its source (inertia, the block,
+the axial vibration), stiffens the bending (int N w' dw_i) and the bending
+shortens the chord (u(L2) = ell - L2 carries -1/2 int w'^2 at zero axial
+force). Integrals by 100-point Gauss-Legendre quadrature (the integrands
+are trigonometric polynomials of at most 32 half-waves; 200 points change
+nothing at the printed digits). The index-1
 form [M G^T; G 0][p''; lambda] = [f; gamma] is integrated by scipy's DOP853
 at rtol = 1e-10, atol = 1e-13; the position residual max |g| at the end is
 printed.
@@ -41,22 +49,22 @@ Output, every 0.5 ms to t = 0.1 s (the test set's interval): the block's
 displacement s = x - 0.45 m (flexdyn's slider joint), the chord angle phi,
 the lateral deflection at midspan relative to the chord w(L2/2), and the
 axial stretch u(L2), for (NA, NB) = (4, 8). The script prints the largest
-change of each column against (2, 4) and (3, 6) as its convergence
-estimate.
+change of each column against (3, 6) and (2, 4) as its convergence
+estimate; `--linear` integrates the linear strain eps = u' instead (the
+model before issue 15) and prints its difference from the CSV.
 
-It printed (numpy 2.x, scipy 1.x, on a loaded machine):
+It printed (numpy 2.x, scipy 1.17, on a loaded machine):
 
-    NA =  4, NB =  8: 535481 evaluations, 225 s, residual at t = 0.1 s 1.4e-14
-    NA =  3, NB =  6: 378101 evaluations, 137 s, residual at t = 0.1 s 1.6e-14
-    max |(NA, NB) = (3, 6) - (4, 8)|: slider_m 5.35e-06, chord_angle_rad 8.18e-06, midspan_m 6.23e-07, axial_end_m 4.95e-06
-    NA =  2, NB =  4: 221129 evaluations, 65 s, residual at t = 0.1 s 1.9e-15
-    max |(NA, NB) = (2, 4) - (4, 8)|: slider_m 3.00e-05, chord_angle_rad 4.96e-05, midspan_m 2.82e-06, axial_end_m 2.76e-05
+    von Karman NA =  4, NB =  8: 535181 evaluations, 146 s, residual at t = 0.1 s 6.6e-15
+    von Karman NA =  3, NB =  6: 377369 evaluations, 94 s, residual at t = 0.1 s 1.1e-14
+    max |(NA, NB) = (3, 6) - (4, 8)|: slider_m 6.34e-06, chord_angle_rad 1.06e-05, midspan_m 4.51e-06, axial_end_m 5.64e-06
+    von Karman NA =  2, NB =  4: 220781 evaluations, 46 s, residual at t = 0.1 s 6.8e-15
+    max |(NA, NB) = (2, 4) - (4, 8)|: slider_m 4.20e-05, chord_angle_rad 6.60e-05, midspan_m 6.86e-04, axial_end_m 3.70e-05
 
-(the midspan deflection, peak 1.98 mm, is converged to ~1e-7 m; the axial
-stretch, which carries the free axial vibration started at t = 0, to a few
-1e-6 m.) The model is linear in the strain: it leaves out the axial
-force's stiffening (u' + w'^2/2), which changes the midspan deflection by
-tens of per cent after a few ms (tests/README.md).
+and, against the linear strain's (4, 8) columns (the former CSV): slider
+5.3e-5 m, chord angle 8.0e-5 rad, midspan 2.53e-4 m (peak 1.98 mm linear,
+1.86 mm von Karman; at 4 ms 1.823 against 1.635 mm), axial stretch 5.0e-5 m:
+the stiffening is 14 % of the deflection.
 
 Run from the repository root with a venv holding numpy and scipy
 (python3 -m venv .venv && .venv/bin/pip install numpy scipy):
@@ -87,8 +95,9 @@ J = np.array([[0.0, -1.0], [1.0, 0.0]])
 class Rod:
     """Ritz functions, their quadrature and the constant matrices."""
 
-    def __init__(self, na, nb, points=200):
+    def __init__(self, na, nb, nonlinear=True, points=100):
         self.na, self.nb = na, nb
+        self.nonlinear = nonlinear
         x, w = np.polynomial.legendre.leggauss(points)
         self.xi = 0.5 * L2 * (x + 1.0)
         self.w = 0.5 * L2 * w
@@ -99,6 +108,8 @@ class Rod:
         self.W = np.sin(np.outer(self.xi, kb))  # (g, nb)
         du = np.hstack([np.full((len(self.xi), 1), 1.0 / L2), np.cos(np.outer(self.xi, ka)) * ka])
         ddw = -np.sin(np.outer(self.xi, kb)) * kb**2
+        self.du = du  # u' per axial function (g, na)
+        self.dw = np.cos(np.outer(self.xi, kb)) * kb  # w' per lateral function (g, nb)
         self.u_end = np.concatenate([[1.0], np.zeros(na - 1)])
         self.w_mid = np.sin(kb * L2 / 2.0)
         nq = na + nb
@@ -139,7 +150,15 @@ class Rod:
         a_rel = -(phid**2) * s + 2.0 * phid * (sq @ J.T) + acc_a_body
         f = np.zeros(n)
         f[:-1] = -RHOA * np.einsum("g,gik,gi->k", self.w, Lm, a_rel)
-        f[1:-1] -= self.K @ q
+        # elastic forces: -dU/dq with U = 1/2 int EA eps^2 + EI w''^2 dxi,
+        # eps = u' + w'^2/2 (von Karman): -int N (du_i, w' dw_i), N = EA eps
+        f[1 + self.na : -1] -= self.K[self.na :, self.na :] @ q[self.na :]
+        du = self.du @ a
+        dw = self.dw @ q[self.na :]
+        axial = EA * (du + 0.5 * dw * dw) if self.nonlinear else EA * du
+        f[1 : 1 + self.na] -= np.einsum("g,g,gi->i", self.w, axial, self.du)
+        if self.nonlinear:
+            f[1 + self.na : -1] -= np.einsum("g,g,g,gi->i", self.w, axial, dw, self.dw)
         # constraints
         ell = L2 + self.u_end @ a
         elld = self.u_end @ ad
@@ -189,8 +208,8 @@ class Rod:
         )
 
 
-def solve(na, nb):
-    rod = Rod(na, nb)
+def solve(na, nb, nonlinear=True):
+    rod = Rod(na, nb, nonlinear)
     start = time.process_time()
     sol = solve_ivp(
         rod.rhs,
@@ -205,7 +224,7 @@ def solve(na, nb):
         sys.exit(f"NA = {na}, NB = {nb}: {sol.message}")
     res = rod.residual(T_END, sol.y[:, -1])
     print(
-        f"NA = {na:2d}, NB = {nb:2d}: {sol.nfev} evaluations, "
+        f"{'von Karman' if nonlinear else 'linear'} NA = {na:2d}, NB = {nb:2d}: {sol.nfev} evaluations, "
         f"{time.process_time() - start:.0f} s, residual at t = 0.1 s {res:.1e}",
         flush=True,
     )
@@ -214,19 +233,32 @@ def solve(na, nb):
 
 def main():
     """The converged model first (the CSV), then the coarser ones for the
-    convergence estimate."""
+    convergence estimate. `--linear`: the linear strain instead, against the
+    CSV, for the size of the stiffening."""
     names = ["slider_m", "chord_angle_rad", "midspan_m", "axial_end_m"]
-    fine = solve(4, 8)
+    fine_k = (4, 8)
     out = Path(__file__).resolve().parent / "slider_crank_reference.csv"
+
+    def report(label, other, fine):
+        diff = np.abs(other - fine).max(axis=0)
+        print(f"max |{label} - {fine_k}|: " + ", ".join(f"{n} {d:.2e}" for n, d in zip(names, diff)), flush=True)
+
+    if "--linear" in sys.argv[1:]:
+        fine = np.loadtxt(out, delimiter=",", comments="#", skiprows=2)[:, 1:]
+        report(f"linear strain {fine_k}", solve(*fine_k, nonlinear=False), fine)
+        return
+    fine = solve(*fine_k)
     with out.open("w") as fh:
-        fh.write("# tests/data/slider_crank_reference.py: chord-frame Ritz model, NA = 4 axial, NB = 8 lateral functions\n")
+        fh.write(
+            "# tests/data/slider_crank_reference.py: chord-frame Ritz model, von Karman strain, "
+            f"NA = {fine_k[0]} axial, NB = {fine_k[1]} lateral functions\n"
+        )
         fh.write("t_s," + ",".join(names) + "\n")
         for t, row in zip(SAMPLES, fine):
             fh.write(f"{t:.4f}," + ",".join(f"{v:.12e}" for v in row) + "\n")
     print(f"wrote {out}", flush=True)
     for k in [(3, 6), (2, 4)]:
-        diff = np.abs(solve(*k) - fine).max(axis=0)
-        print(f"max |(NA, NB) = {k} - (4, 8)|: " + ", ".join(f"{n} {d:.2e}" for n, d in zip(names, diff)), flush=True)
+        report(f"(NA, NB) = {k}", solve(*k), fine)
 
 
 if __name__ == "__main__":

@@ -11,9 +11,9 @@
 //! frame is the tangent frame at the crank pin), a `<loop_joint>` to the
 //! prismatic slider. The reference (tests/data/slider_crank_reference.py,
 //! CSV in tests/data/) is an independent Ritz model of the same continuum in
-//! the chord frame (4 axial and 8 lateral Ritz functions, scipy DOP853),
-//! started like flexdyn at dead centre with the rod undeformed and the loop
-//! rates of a rigid rod.
+//! the chord frame with the von Kármán strain u′ + ½w′² (4 axial and 8
+//! lateral Ritz functions, scipy DOP853), started like flexdyn at dead
+//! centre with the rod undeformed and the loop rates of a rigid rod.
 
 use std::path::Path;
 
@@ -145,14 +145,11 @@ fn the_test_sets_solution_at_0_1_s_is_reproduced_to_the_rigid_kinematics_digits(
 ///
 /// Over the first millisecond, while the deflection is small (0.11 mm),
 /// each also follows the reference: the midspan deflection within 3 % of its
-/// 1 ms value (rk4 measured 0.3 %) and the slider within 1e-5 m (the axial
-/// stretch the reference carries is 3.3e-5 m). Later the two linear models
-/// part (flexdyn's deflection 18 % above the reference's at 4 ms): both
-/// leave out the axial force's stiffening (P-delta), which a linear floating
-/// frame captures differently in a tangent frame (flexdyn, where the axial
-/// inertia load has a lateral component) and in a chord frame (the
-/// reference); comparing beyond that needs geometric stiffening on both
-/// sides (not yet done, see tests/README.md).
+/// 1 ms value (rk4 measured 1.14 %: these runs leave out the stiffening,
+/// which the von Kármán reference has and which changes its 1 ms value by
+/// 0.84 %) and the slider within 1e-5 m (the axial stretch the reference
+/// carries is 3.3e-5 m). Later the stiffening matters (tens of per cent):
+/// the convergence test below.
 #[test]
 fn every_integrator_stays_on_the_manifold_through_the_stiff_start() {
     let reference = reference();
@@ -183,4 +180,99 @@ fn every_integrator_stays_on_the_manifold_through_the_stiff_start() {
         assert!(e[2] < 0.03 * early, "{extra:?}: midspan error {:e}", e[2]);
         assert!(e[0] < 1e-5, "{extra:?}: slider error {:e}", e[0]);
     }
+}
+
+/// The rigid rod's kinematics at t: (slider displacement, chord angle).
+fn rigid(t: f64) -> [f64; 2] {
+    let theta = OMEGA * t;
+    let phi = -(L1 / L2 * theta.sin()).asin();
+    [L1 * theta.cos() + L2 * phi.cos() - (L1 + L2), phi]
+}
+
+// Over the test set's 0.1 s, against the von Kármán reference (the CSV:
+// tests/data/slider_crank_reference.py, strain u′ + ½w′², 4 axial and 8
+// lateral functions; 3/6 functions change it by 6.3e-6 m in the slider,
+// 1.1e-5 rad in the chord angle and 4.5e-6 m in the midspan deflection),
+// flexdyn with `geometric_stiffening` (docs/theory.md §7: first order, the
+// loop joint's reaction lagged) at h = 2e-6 s (1e-6 s changes the 6-mode
+// errors by 2.5e-6 m at most: not the step).
+//
+// Midspan deflection relative to the chord (peak 1.86 mm): through its
+// first peak (to 5 ms) it converges with the mode count: 3.6e-5, 5.6e-6,
+// 5.2e-6 m with 2, 4, 6 modes (at 4 ms 1.635 mm, the reference 1.6346 mm;
+// without stiffening flexdyn has 2.156 mm there), bound 1e-5 m (twice the
+// reference's own change). Over 0.1 s the
+// errors grow to 2.9e-4, 1.3e-4 and 1.8e-4 m (2, 4, 6 modes): the
+// kinematics below shift the phase. Bound 3.5e-4 m; 6 modes without
+// stiffening miss by 9.7e-4 m, a rigid rod by the 1.86e-3 m peak.
+//
+// Slider and chord angle do not converge to the reference: flexdyn is
+// 1.0e-4 to 1.2e-4 m and 1.4e-4 to 1.6e-4 rad off with every mode count,
+// more than a rigid rod (4.1e-5 m, 6.6e-5 rad). That is the chord's
+// length: flexdyn's deformation is linear in the modal coordinates, so in
+// its tangent frame the end's lateral displacement w_B lengthens the chord
+// by w_B²/2L (up to 6.5e-5 m) and bending does not shorten it, whereas the
+// von Kármán rod shortens by ½∫w′² (~2e-5 m). The chord-length difference,
+// measured, is 1.06e-4 m and tracks the slider error sample by sample.
+// First-order stiffening has no foreshortening (docs/theory.md §7), so only
+// that size is asserted: 1.3e-4 m and 1.8e-4 rad (6 modes without
+// stiffening: 1.49e-4 m, 1.97e-4 rad).
+//
+// At h = 5e-6 s the lagged reaction makes the 4- and 8-mode runs with
+// stiffening diverge (t = 0.069 and 0.010 s; 8 modes also at 2e-6 s and
+// with generalized-α at 1e-5 s), while 2 and 6 modes run, and every count
+// runs without stiffening: a defect of the explicit coupling in a loop,
+// reported in tests/README.md, not fixed here.
+#[test]
+fn the_rod_converges_with_the_mode_count_toward_the_von_karman_reference() {
+    let reference = reference();
+    let mut rigid_err = [0.0f64; 3];
+    for r in &reference {
+        let [s, c] = rigid(r[0]);
+        rigid_err[0] = rigid_err[0].max((s - r[1]).abs());
+        rigid_err[1] = rigid_err[1].max((c - r[2]).abs());
+        rigid_err[2] = rigid_err[2].max(r[3].abs());
+    }
+    println!(
+        "rigid rod: slider {:.3e} m, chord {:.3e} rad, midspan {:.3e} m",
+        rigid_err[0], rigid_err[1], rigid_err[2]
+    );
+    let stiff = "effects=[elasticity, deformation_inertia, geometric_stiffening]";
+    let mut first_peak = Vec::new();
+    for modes in [2usize, 4, 6] {
+        let mut sim = simeon(modes, &[stiff, "solver.step=2e-6"]);
+        let (early, _) = errors(&mut sim, &reference, 0.005);
+        let (late, residual) = errors(&mut sim, &reference, 0.1);
+        let e: Vec<f64> = (0..3).map(|k| early[k].max(late[k])).collect();
+        println!(
+            "{modes} modes with stiffening: to 5 ms midspan {:.3e} m; to 0.1 s slider {:.3e} m, chord {:.3e} rad, midspan {:.3e} m, residual {residual:.1e}",
+            early[2], e[0], e[1], e[2]
+        );
+        assert!(residual <= 1e-9, "{modes} modes: residual {residual:e}");
+        assert!(e[2] < 3.5e-4, "{modes} modes: midspan {:.3e} m", e[2]);
+        assert!(e[0] < 1.3e-4, "{modes} modes: slider {:.3e} m", e[0]);
+        assert!(e[1] < 1.8e-4, "{modes} modes: chord {:.3e} rad", e[1]);
+        first_peak.push(early[2]);
+    }
+    assert!(
+        first_peak[2] < first_peak[1] && first_peak[1] < first_peak[0],
+        "the first peak does not converge with the mode count: {first_peak:?}"
+    );
+    assert!(
+        first_peak[2] < 1e-5,
+        "6 modes, first peak: {:.3e} m",
+        first_peak[2]
+    );
+    let mut sim = simeon(6, &["solver.step=2e-6"]);
+    let (linear, _) = errors(&mut sim, &reference, 0.1);
+    println!(
+        "6 modes without stiffening: slider {:.3e} m, chord {:.3e} rad, midspan {:.3e} m",
+        linear[0], linear[1], linear[2]
+    );
+    assert!(
+        linear[2] > 3.5e-4,
+        "without stiffening {:.3e} m would pass",
+        linear[2]
+    );
+    assert!(rigid_err[2] > 3.5e-4, "a rigid rod would pass");
 }
