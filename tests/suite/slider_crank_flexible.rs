@@ -218,11 +218,15 @@ fn rigid(t: f64) -> [f64; 2] {
 // that size is asserted: 1.3e-4 m and 1.8e-4 rad (6 modes without
 // stiffening: 1.49e-4 m, 1.97e-4 rad).
 //
-// At h = 5e-6 s the lagged reaction makes the 4- and 8-mode runs with
-// stiffening diverge (t = 0.069 and 0.010 s; 8 modes also at 2e-6 s and
-// with generalized-α at 1e-5 s), while 2 and 6 modes run, and every count
-// runs without stiffening: a defect of the explicit coupling in a loop,
-// reported in tests/README.md, not fixed here.
+// The lagged loop-joint reaction gives the explicit coupling a step limit
+// far below the integrator's (rk4's is ~1e-4 s here): with stiffening,
+// 4 modes run at h ≤ 3e-6 s and diverge at 4e-6 and 1e-5 s; 6 modes run at
+// 5e-6 and diverge at 1e-5 and 2e-5 s; 8 modes run at 1e-6 s and diverge
+// from 2e-6 s (generalized-α at 1e-5 s too); 2 modes run at 2e-5 s; without
+// stiffening every count runs at 5e-6 s. The limit is roughly ω_max h ≈ 0.1
+// for the highest mode. This is a defect of the lagged coupling, reported
+// in tests/README.md and not fixed here. h = 2e-6 s is below the limit for
+// 2, 4 and 6 modes.
 #[test]
 fn the_rod_converges_with_the_mode_count_toward_the_von_karman_reference() {
     let reference = reference();
