@@ -39,8 +39,8 @@ so that the axial force N(x, t), whatever its source (inertia, the block,
 the axial vibration), stiffens the bending (int N w' dw_i) and the bending
 shortens the chord (u(L2) = ell - L2 carries -1/2 int w'^2 at zero axial
 force). Integrals by 100-point Gauss-Legendre quadrature (the integrands
-are trigonometric polynomials of at most 32 half-waves; 200 points change
-nothing at the printed digits). The index-1
+are trigonometric polynomials of at most 32 half-waves; the linear-strain
+history on 100 and on 200 points agrees to 1.3e-13). The index-1
 form [M G^T; G 0][p''; lambda] = [f; gamma] is integrated by scipy's DOP853
 at rtol = 1e-10, atol = 1e-13; the position residual max |g| at the end is
 printed.
