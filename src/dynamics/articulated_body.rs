@@ -24,6 +24,20 @@
 //! fixed: no S,  c = (0, ω_p × (ω_p × r)).
 //! Joint efforts and damping are already body forces in f, so the joint
 //! force along S is 0 in the recursion.
+//!
+//! The same recursion with no applied load and c = the joint's position
+//! error correction e_j (`position_correction`) gives the Gauss–Newton step
+//! of the position projection, Δ = argmin ‖Δ‖_M over Δ_b = X Δ_p + S δq + e_j
+//! (Gauss's principle with Δ as the "acceleration"): the min-norm solution of
+//! G Δ = −g, Δ = −M⁻¹Gᵀ(G M⁻¹ Gᵀ)⁻¹ g, up to O(|g|²) (the tree's motion
+//! subspace is G's null space on the manifold, and e_j fixes the joint's
+//! equations to first order). With the child frame's origin P_c, the parent
+//! frame's P_p, e = P_c − P_p, and frame axes c_k, p_k (world):
+//!   e_j = (δφ, −e⊥ + δφ × (R_b − P_c)),
+//! revolute/continuous δφ = c_3 × p_3 (child axis onto the parent's), e⊥ = e;
+//! fixed δφ = ½ Σ_k c_k × p_k (child frame onto the parent's: for
+//! c_k = (1 + φ~) p_k, Σ_k p_k × c_k = 2φ + O(φ²)), e⊥ = e;
+//! prismatic δφ as fixed, e⊥ = (e·p_1) p_1 + (e·p_2) p_2 (the part off the axis).
 
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 
@@ -56,6 +70,8 @@ struct Node {
     u: f64,
     r: Vector3<f64>,
     acc: Vector6<f64>,
+    /// The position error correction e_j of the joint (`position_errors`).
+    fix: Vector6<f64>,
 }
 
 impl ArticulatedTree {
@@ -130,6 +146,7 @@ impl ArticulatedTree {
                 u: 0.0,
                 r: Vector3::zeros(),
                 acc: Vector6::zeros(),
+                fix: Vector6::zeros(),
             })
             .collect();
         Some(ArticulatedTree { nodes })
@@ -157,6 +174,76 @@ impl ArticulatedTree {
         self.write(ws, v);
     }
 
+    /// The joints' position errors at the kinematics in `ws`: returns the
+    /// largest |g_i| (NaN if any is not finite) of the joint equations (docs/theory.md §6: the rows of
+    /// `constraints`, (P_c − P_p)_i, d·p_k and p_k·c_l, here from the frame
+    /// origins and axes directly) and keeps each joint's correction e_j for
+    /// `position_correction`.
+    pub fn position_errors(&mut self, model: &Model, ws: &Workspace) -> f64 {
+        let (mut max, mut finite) = (0.0_f64, true);
+        for node in &mut self.nodes {
+            let bk = &ws.bodies[node.body];
+            let joint = &model.joints[node.joint];
+            let (r_p, rot_p) = match node.parent {
+                Some((p, _)) => (ws.bodies[p].r_world, ws.bodies[p].rotation),
+                None => (Vector3::zeros(), Matrix3::identity()),
+            };
+            let basis = &ws.joint_basis[node.joint];
+            let p_axis = |k: usize| rot_p * (joint.parent.frame.rotation * basis[k]);
+            let c_axis = |k: usize| bk.rotation * (joint.child.frame.rotation * basis[k]);
+            let pc = bk.r_world + bk.rotation * joint.child.frame.translation.vector;
+            let e = pc - (r_p + rot_p * joint.parent.frame.translation.vector);
+            let (dphi, e_perp, worst) = match joint.kind {
+                JointKind::Revolute | JointKind::Continuous => {
+                    let (ca, pa) = (c_axis(2), p_axis(2));
+                    let worst = e
+                        .amax()
+                        .max(p_axis(0).dot(&ca).abs())
+                        .max(p_axis(1).dot(&ca).abs());
+                    (ca.cross(&pa), e, worst)
+                }
+                JointKind::Fixed | JointKind::Prismatic => {
+                    let p = [p_axis(0), p_axis(1), p_axis(2)];
+                    let c = [c_axis(0), c_axis(1), c_axis(2)];
+                    let angular = p[0]
+                        .dot(&c[2])
+                        .abs()
+                        .max(p[1].dot(&c[2]).abs())
+                        .max(p[0].dot(&c[1]).abs());
+                    let dphi = (c[0].cross(&p[0]) + c[1].cross(&p[1]) + c[2].cross(&p[2])) * 0.5;
+                    if joint.kind == JointKind::Fixed {
+                        (dphi, e, e.amax().max(angular))
+                    } else {
+                        let (e1, e2) = (e.dot(&p[0]), e.dot(&p[1]));
+                        let worst = e1.abs().max(e2.abs()).max(angular);
+                        (dphi, p[0] * e1 + p[1] * e2, worst)
+                    }
+                }
+                // `for_model` admits no other joint into the tree.
+                JointKind::Spherical | JointKind::Floating | JointKind::Planar => {
+                    unreachable!("not a tree joint of the recursion")
+                }
+            };
+            node.fix = stack(&dphi, &(dphi.cross(&(bk.r_world - pc)) - e_perp));
+            max = max.max(worst);
+            finite &= worst.is_finite();
+        }
+        if finite {
+            max
+        } else {
+            f64::NAN
+        }
+    }
+
+    /// The Gauss–Newton position step Δ (state coordinates) into `delta`
+    /// from the corrections of the last `position_errors`, at the same
+    /// kinematics: the recursion with no load and c = e_j.
+    pub fn position_correction(&mut self, model: &Model, ws: &Workspace, delta: &mut DVector<f64>) {
+        self.set_up(model, ws, Load::Correction);
+        self.solve();
+        self.write(ws, delta);
+    }
+
     /// Pass 1 (any order): spatial inertia, the applied load as bias
     /// p = −F, and S, c and r of each body's joint.
     fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) {
@@ -173,6 +260,7 @@ impl ArticulatedTree {
                     stack(&torque, &ws.force.fixed_rows::<3>(o).into_owned())
                 }
                 Load::Momenta => inertia * stack(&w_b, &bk.rdot_world),
+                Load::Correction => Vector6::zeros(),
             };
             node.inertia = inertia;
 
@@ -209,9 +297,11 @@ impl ArticulatedTree {
                 | JointKind::Floating
                 | JointKind::Planar => Vector6::zeros(),
             };
-            // The velocity-product terms c; the momenta carry none.
+            // The velocity-product terms c; the momenta carry none, the
+            // position correction its joint's e_j.
             node.c = match (load, joint.kind) {
                 (Load::Momenta, _) => Vector6::zeros(),
+                (Load::Correction, _) => node.fix,
                 (Load::Forces, JointKind::Revolute | JointKind::Continuous) => {
                     let rate = z.dot(&(w_b - w_p));
                     let wz = w_p.cross(&z) * rate;
@@ -297,11 +387,13 @@ impl ArticulatedTree {
 }
 
 /// What the recursion is loaded with: the generalized forces (accelerations
-/// out) or the bodies' momenta (projected velocities out).
+/// out), the bodies' momenta (projected velocities out) or nothing but the
+/// joints' position corrections (the Gauss–Newton step out).
 #[derive(Debug, Clone, Copy)]
 enum Load {
     Forces,
     Momenta,
+    Correction,
 }
 
 /// The spatial inertia at the body origin, world frame, (ω, v) order:

@@ -4,6 +4,7 @@
 //! velocities v ← v − M⁻¹Gᵀ(G M⁻¹ Gᵀ)⁻¹(G v + ∂g/∂t), one linear step.
 
 use super::IntegrateError;
+use crate::dynamics::articulated_body::ArticulatedTree;
 use crate::dynamics::kinematics::update_body_velocities;
 use crate::dynamics::saddle_point::g_times;
 use crate::dynamics::saddle_point::{factor_schur_at, minv_gt_times};
@@ -101,15 +102,17 @@ pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
 }
 
 /// The projection of a tree of rigid bodies (`ws.articulated`), without the
-/// saddle-point factorisation in the common case: the velocities are
-/// projected by the articulated-body recursion
-/// (`ArticulatedTree::project_velocities`, the same mass-weighted
-/// projection), then one evaluation of the constraint values checks the
-/// positions; only if they are outside tolerance (rare after an explicit
-/// step) are they Gauss–Newton-projected as by `project_positions` and the
-/// velocities projected again there. Afterwards the workspace holds the
-/// kinematics and the constraint values (not G) of the projected state, as
-/// monitoring needs.
+/// saddle-point factorisation: the joints' position errors are checked at
+/// the kinematics of `state`; while they are outside tolerance the
+/// positions take the recursion's Gauss–Newton step
+/// (`ArticulatedTree::position_correction`, the same mass-weighted step as
+/// `project_positions` up to O(|g|²)); then the velocities are projected by
+/// the recursion (`ArticulatedTree::project_velocities`, the same
+/// mass-weighted projection) and one evaluation of the constraint values
+/// gives the reported residual max |g| (should round-off put it above
+/// tolerance where the joints' errors were not, the iteration goes on).
+/// Afterwards the workspace holds the kinematics and the constraint values
+/// (not G) of the projected state, as monitoring needs.
 pub fn project_tree(
     model: &Model,
     state: &mut State,
@@ -117,30 +120,46 @@ pub fn project_tree(
     tolerance: f64,
     max_iterations: usize,
 ) -> Result<ProjectionReport, IntegrateError> {
-    update_kinematics_and_mass(model, state, ws)?;
-    project_tree_velocities(model, state, ws);
-    let residual = ws.constraints.g.amax();
-    if residual <= tolerance {
-        return Ok(ProjectionReport {
-            iterations: 0,
-            residual,
-            converged: true,
-        });
-    }
-    let report = project_positions(model, state, ws, tolerance, max_iterations)?;
-    project_tree_velocities(model, state, ws);
-    Ok(report)
-}
-
-/// v ← the recursion's projection at the kinematics in `ws`; then the
-/// bodies' velocities and the constraint values of the projected state.
-fn project_tree_velocities(model: &Model, state: &mut State, ws: &mut Workspace) {
     let mut tree = ws
         .articulated
         .take()
         .expect("project_tree needs the articulated-body recursion");
-    tree.project_velocities(model, ws, &mut state.v);
+    let report = project_tree_with(&mut tree, model, state, ws, tolerance, max_iterations);
     ws.articulated = Some(tree);
-    update_body_velocities(&ws.layout, state, &mut ws.bodies);
-    update_constraint_values(model, state.t, ws);
+    report
+}
+
+fn project_tree_with(
+    tree: &mut ArticulatedTree,
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    tolerance: f64,
+    max_iterations: usize,
+) -> Result<ProjectionReport, IntegrateError> {
+    let mut iterations = 0;
+    update_kinematics_and_mass(model, state, ws)?;
+    loop {
+        let error = tree.position_errors(model, ws);
+        let last = iterations as usize >= max_iterations || !error.is_finite();
+        if error <= tolerance || last {
+            tree.project_velocities(model, ws, &mut state.v);
+            update_body_velocities(&ws.layout, state, &mut ws.bodies);
+            update_constraint_values(model, state.t, ws);
+            let residual = ws.constraints.g.amax();
+            if residual <= tolerance || last || !residual.is_finite() {
+                return Ok(ProjectionReport {
+                    iterations,
+                    residual,
+                    converged: residual <= tolerance,
+                });
+            }
+        }
+        let mut delta = std::mem::take(&mut ws.vdot);
+        tree.position_correction(model, ws, &mut delta);
+        state.retract(&ws.layout, &delta);
+        ws.vdot = delta;
+        iterations += 1;
+        update_kinematics_and_mass(model, state, ws)?;
+    }
 }

@@ -219,3 +219,52 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
         "the projection moved v"
     );
 }
+
+/// The tree's position projection (the recursion's Gauss–Newton step,
+/// `project_tree`) against the saddle-point Gauss–Newton iteration
+/// (`project_positions`, Δ = −M⁻¹Gᵀ(G M⁻¹ Gᵀ)⁻¹ g) from configurations pushed
+/// off the manifold by ε in every coordinate: both end within tolerance, and
+/// they agree to O(ε²) (the two steps differ only at second order in g:
+/// docs/theory.md §9), here within ε² (lengths ≈ 1 m).
+#[test]
+fn the_recursion_projects_positions_like_the_saddle_point() {
+    use flexdyn::integrate::projection::{project_positions, project_tree};
+    use nalgebra::DVector;
+    let rates = [(0, 2.0), (1, -0.5), (3, 4.0), (4, -3.0)];
+    let initial = InitialConditions {
+        positions: BTreeMap::new(),
+        velocities: rates.iter().copied().collect(),
+        ..Default::default()
+    };
+    let mut sim = Simulation::new(branched_tree(), projected(Method::Rk4, 1e-3), &initial)
+        .expect("assembles");
+    for _ in 0..300 {
+        sim.step(&Controls::NONE).expect("no divergence");
+    }
+    let nv = sim.state.dynamics.v.len();
+    for eps in [1e-4, 1e-6] {
+        let push = DVector::from_fn(nv, |i, _| eps * (1.3 * i as f64 + 0.4).sin());
+        let mut off = sim.state.dynamics.clone();
+        off.retract(&sim.ws.layout, &push);
+        let mut saddle = off.clone();
+        let r = project_positions(&sim.model, &mut saddle, &mut sim.ws, 1e-12, 10)
+            .expect("saddle-point projection");
+        assert!(r.converged && r.iterations >= 1, "saddle point: {r:?}");
+        let mut tree = off.clone();
+        let r =
+            project_tree(&sim.model, &mut tree, &mut sim.ws, 1e-12, 10).expect("tree projection");
+        assert!(r.converged && r.iterations >= 1, "tree: {r:?}");
+        assert!(r.residual <= 1e-12, "tree residual {:.2e}", r.residual);
+        let moved = (&tree.q - &off.q).amax();
+        assert!(
+            moved > 0.1 * eps,
+            "ε = {eps:.0e}: the projection moved q by {moved:.2e}"
+        );
+        let d = (&tree.q - &saddle.q).amax();
+        println!("ε = {eps:.0e}: moved {moved:.2e}, tree − saddle point {d:.2e}");
+        assert!(
+            d <= eps * eps,
+            "ε = {eps:.0e}: projections differ by {d:.2e}"
+        );
+    }
+}
