@@ -41,7 +41,9 @@
 
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 
-use crate::model::{DriveKind, JointKind, Model, RigidInertia};
+use crate::model::{Attachment, DriveKind, JointKind, Model, RigidInertia};
+
+use super::constraints::axis_basis;
 
 use super::Workspace;
 
@@ -72,6 +74,10 @@ struct Node {
     acc: Vector6<f64>,
     /// The position error correction e_j of the joint (`position_errors`).
     fix: Vector6<f64>,
+    /// The joint frames in their bodies' frames (constant): origins s̄₀ and
+    /// basis vectors C̄ a_k (columns) of the parent and the child side.
+    origin: [Vector3<f64>; 2],
+    basis: [Matrix3<f64>; 2],
 }
 
 impl ArticulatedTree {
@@ -133,7 +139,23 @@ impl ArticulatedTree {
         }
         let nodes = order
             .iter()
-            .map(|&b| Node {
+            .map(|&b| {
+                let j = &model.joints[joint[b]];
+                let basis = axis_basis(&j.axis);
+                let side = |att: &Attachment| {
+                    let [a1, a2, a] = basis.map(|d| att.frame.rotation * d);
+                    Matrix3::from_columns(&[a1, a2, a])
+                };
+                (
+                    b,
+                    [
+                        j.parent.frame.translation.vector,
+                        j.child.frame.translation.vector,
+                    ],
+                    [side(&j.parent), side(&j.child)],
+                )
+            })
+            .map(|(b, origin, basis)| Node {
                 body: b,
                 parent: parent[b].map(|p| (p, index[p])),
                 joint: joint[b],
@@ -147,6 +169,8 @@ impl ArticulatedTree {
                 r: Vector3::zeros(),
                 acc: Vector6::zeros(),
                 fix: Vector6::zeros(),
+                origin,
+                basis,
             })
             .collect();
         Some(ArticulatedTree { nodes })
@@ -188,11 +212,11 @@ impl ArticulatedTree {
                 Some((p, _)) => (ws.bodies[p].r_world, ws.bodies[p].rotation),
                 None => (Vector3::zeros(), Matrix3::identity()),
             };
-            let basis = &ws.joint_basis[node.joint];
-            let p_axis = |k: usize| rot_p * (joint.parent.frame.rotation * basis[k]);
-            let c_axis = |k: usize| bk.rotation * (joint.child.frame.rotation * basis[k]);
-            let pc = bk.r_world + bk.rotation * joint.child.frame.translation.vector;
-            let e = pc - (r_p + rot_p * joint.parent.frame.translation.vector);
+            let [p_basis, c_basis] = &node.basis;
+            let p_axis = |k: usize| rot_p * p_basis.column(k);
+            let c_axis = |k: usize| bk.rotation * c_basis.column(k);
+            let pc = bk.r_world + bk.rotation * node.origin[1];
+            let e = pc - (r_p + rot_p * node.origin[0]);
             let (dphi, e_perp, worst) = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => {
                     let (ca, pa) = (c_axis(2), p_axis(2));
@@ -282,12 +306,12 @@ impl ArticulatedTree {
                     Matrix3::identity(),
                 ),
             };
-            let joint_point = bk.r_world + a * joint.child.frame.translation.vector;
+            let joint_point = bk.r_world + a * node.origin[1];
             let d_p = joint_point - r_p;
             let d_b = bk.r_world - joint_point;
             let r = bk.r_world - r_p;
             node.r = r;
-            let z = rot_p * (joint.parent.frame.rotation * ws.joint_basis[node.joint][2]);
+            let z = rot_p * node.basis[0].column(2);
             let zero = Vector3::zeros();
             node.s = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => stack(&z, &z.cross(&d_b)),
@@ -424,20 +448,50 @@ fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
 }
 
 /// Xᵀ I X for X = [[1, 0], [K, 1]], K = −r~: with I = [[A, B], [Bᵀ, C]],
-///   [[A + KᵀBᵀ + B K + KᵀC K, B + KᵀC], [Bᵀ + C K, C]].
+///   [[A + B′K + (B K)ᵀ, B′], [B′ᵀ, C]],  B′ = B + KᵀC
+/// (A + B K + KᵀBᵀ + KᵀC K, with B′K = B K + KᵀC K). The products by the
+/// skew K are cross products: row i of M K is (r × m_i)ᵀ (m_i row i of M),
+/// column j of KᵀM = r~M is r × M_j.
 fn transform_inertia(i: &Matrix6<f64>, r: &Vector3<f64>) -> Matrix6<f64> {
     let a = i.fixed_view::<3, 3>(0, 0);
     let b = i.fixed_view::<3, 3>(0, 3);
     let c = i.fixed_view::<3, 3>(3, 3);
-    let k = -r.cross_matrix();
-    let kt = k.transpose();
-    let b_plus = b + kt * c;
+    let times_k = |m: &Matrix3<f64>| {
+        let row = |k: usize| r.cross(&m.row(k).transpose()).transpose();
+        Matrix3::from_rows(&[row(0), row(1), row(2)])
+    };
+    let b: Matrix3<f64> = b.into_owned();
+    let c: Matrix3<f64> = c.into_owned();
+    let b_plus = b + Matrix3::from_columns(&[
+        r.cross(&c.column(0)),
+        r.cross(&c.column(1)),
+        r.cross(&c.column(2)),
+    ]);
+    let bk = times_k(&b);
     let mut out = Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(a + b * k + kt * (b.transpose() + c * k)));
+        .copy_from(&(a + times_k(&b_plus) + bk.transpose()));
     out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b_plus);
     out.fixed_view_mut::<3, 3>(3, 0)
         .copy_from(&b_plus.transpose());
     out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `transform_inertia` against the dense product Xᵀ I X.
+    #[test]
+    fn transform_inertia_is_the_dense_congruence() {
+        let m = Matrix6::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37).sin());
+        let inertia = m * m.transpose() + Matrix6::identity();
+        let r = Vector3::new(0.3, -1.2, 0.7);
+        let mut x = Matrix6::identity();
+        x.fixed_view_mut::<3, 3>(3, 0).copy_from(&-r.cross_matrix());
+        let dense = x.transpose() * inertia * x;
+        let d = (transform_inertia(&inertia, &r) - dense).amax();
+        assert!(d < 1e-14 * dense.amax(), "differs by {d:.2e}");
+    }
 }
