@@ -52,6 +52,9 @@ use super::Workspace;
 pub struct ArticulatedTree {
     /// Every parent before its children.
     nodes: Vec<Node>,
+    /// Whether the nodes' articulated inertias are those of the positions in
+    /// their `key`s (set by the first pass 2 at them).
+    articulated: bool,
 }
 
 /// One body of the recursion and its joint to the parent.
@@ -74,6 +77,11 @@ struct Node {
     acc: Vector6<f64>,
     /// The position error correction e_j of the joint (`position_errors`).
     fix: Vector6<f64>,
+    /// The position (R, A) of the body at the last pass 2 that computed the
+    /// articulated inertia (`inertia` after it, U and D): a pass at
+    /// bit-identical positions (the velocity projection, then the next
+    /// step's first stage) reuses them, since they depend on nothing else.
+    key: (Vector3<f64>, Matrix3<f64>),
     /// The joint frames in their bodies' frames (constant): origins s̄₀ and
     /// basis vectors C̄ a_k (columns) of the parent and the child side.
     origin: [Vector3<f64>; 2],
@@ -169,18 +177,22 @@ impl ArticulatedTree {
                 r: Vector3::zeros(),
                 acc: Vector6::zeros(),
                 fix: Vector6::zeros(),
+                key: (Vector3::zeros(), Matrix3::zeros()),
                 origin,
                 basis,
             })
             .collect();
-        Some(ArticulatedTree { nodes })
+        Some(ArticulatedTree {
+            nodes,
+            articulated: false,
+        })
     }
 
     /// v̇ into `ws.vdot` from the kinematics, mass matrices and generalized
     /// forces in `ws`.
     pub fn accelerations(&mut self, model: &Model, ws: &mut Workspace) {
-        self.set_up(model, ws, Load::Forces);
-        self.solve();
+        let fresh = self.set_up(model, ws, Load::Forces);
+        self.solve(fresh);
         let mut vdot = std::mem::take(&mut ws.vdot);
         self.write(ws, &mut vdot);
         ws.vdot = vdot;
@@ -193,8 +205,8 @@ impl ArticulatedTree {
     /// It equals the saddle-point velocity projection on the manifold when
     /// ∂g/∂t = 0, which holds here (no prescribed joints).
     pub fn project_velocities(&mut self, model: &Model, ws: &Workspace, v: &mut DVector<f64>) {
-        self.set_up(model, ws, Load::Momenta);
-        self.solve();
+        let fresh = self.set_up(model, ws, Load::Momenta);
+        self.solve(fresh);
         self.write(ws, v);
     }
 
@@ -263,19 +275,29 @@ impl ArticulatedTree {
     /// from the corrections of the last `position_errors`, at the same
     /// kinematics: the recursion with no load and c = e_j.
     pub fn position_correction(&mut self, model: &Model, ws: &Workspace, delta: &mut DVector<f64>) {
-        self.set_up(model, ws, Load::Correction);
-        self.solve();
+        let fresh = self.set_up(model, ws, Load::Correction);
+        self.solve(fresh);
         self.write(ws, delta);
     }
 
     /// Pass 1 (any order): spatial inertia, the applied load as bias
     /// p = −F, and S, c and r of each body's joint.
-    fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) {
+    /// Returns whether the positions differ from those of the last pass 2
+    /// (the articulated inertias are to be computed anew).
+    fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) -> bool {
+        let fresh = !self.articulated
+            || self.nodes.iter().any(|n| {
+                let bk = &ws.bodies[n.body];
+                n.key != (bk.r_world, bk.rotation)
+            });
+        self.articulated = true;
         for node in &mut self.nodes {
             let b = node.body;
             let bk = &ws.bodies[b];
             let a = &bk.rotation;
-            let inertia = spatial_inertia(&model.bodies[b].inertia, a);
+            // The spatial inertia, for pass 2 and the momenta.
+            let spatial = (fresh || matches!(load, Load::Momenta))
+                .then(|| spatial_inertia(&model.bodies[b].inertia, a));
             let w_b = a * bk.omega_body;
             node.bias = -match load {
                 Load::Forces => {
@@ -283,10 +305,15 @@ impl ArticulatedTree {
                     let torque = a * ws.force.fixed_rows::<3>(o + 3);
                     stack(&torque, &ws.force.fixed_rows::<3>(o).into_owned())
                 }
-                Load::Momenta => inertia * stack(&w_b, &bk.rdot_world),
+                Load::Momenta => {
+                    spatial.expect("computed for the momenta") * stack(&w_b, &bk.rdot_world)
+                }
                 Load::Correction => Vector6::zeros(),
             };
-            node.inertia = inertia;
+            if let (true, Some(spatial)) = (fresh, spatial) {
+                node.inertia = spatial;
+                node.key = (bk.r_world, *a);
+            }
 
             let joint = &model.joints[node.joint];
             let (r_p, w_p, v_p, rot_p) = match node.parent {
@@ -349,35 +376,50 @@ impl ArticulatedTree {
                 ) => stack(&zero, &w_p.cross(&w_p.cross(&r))),
             };
         }
+        fresh
     }
 
-    /// Passes 2 and 3 into each node's `acc`.
-    fn solve(&mut self) {
+    /// Passes 2 and 3 into each node's `acc`; the articulated inertias
+    /// only if `fresh` (else those of the last pass at these positions).
+    fn solve(&mut self, fresh: bool) {
         // Pass 2, children first: articulated inertias and bias forces,
         //   U = I S, D = Sᵀ U, u = −Sᵀ p,
         //   Iᵃ = I − U Uᵀ/D, pᵃ = p + Iᵃ c + U u/D, passed on as Xᵀ Iᵃ X, Xᵀ pᵃ.
+        // The inertias (positions only) and the bias forces (the load) in
+        // two sweeps, each sum in the same order as in one.
+        if fresh {
+            for k in (0..self.nodes.len()).rev() {
+                let (before, rest) = self.nodes.split_at_mut(k);
+                let node = &mut rest[0];
+                let s = node.s;
+                if s != Vector6::zeros() {
+                    let u_vec = node.inertia * s;
+                    let d = s.dot(&u_vec);
+                    node.inertia -= u_vec * u_vec.transpose() / d;
+                    (node.u_vec, node.d) = (u_vec, d);
+                }
+                if let Some((_, p)) = node.parent {
+                    before[p].inertia += transform_inertia(&node.inertia, &node.r);
+                }
+            }
+        }
         for k in (0..self.nodes.len()).rev() {
             let (before, rest) = self.nodes.split_at_mut(k);
             let node = &mut rest[0];
-            let (mut ia, mut pa) = (node.inertia, node.bias);
+            let (ia, mut pa) = (&node.inertia, node.bias);
             let s = node.s;
             if s != Vector6::zeros() {
-                let u_vec = ia * s;
-                let d = s.dot(&u_vec);
                 let u = -s.dot(&pa);
-                ia -= u_vec * u_vec.transpose() / d;
-                pa += ia * node.c + u_vec * (u / d);
-                (node.u_vec, node.d, node.u) = (u_vec, d, u);
+                pa += ia * node.c + node.u_vec * (u / node.d);
+                node.u = u;
             } else {
                 pa += ia * node.c;
             }
             if let Some((_, p)) = node.parent {
                 let r = node.r;
-                let parent = &mut before[p];
-                parent.inertia += transform_inertia(&ia, &r);
                 // Xᵀ pᵃ = (pᵃ_ω + r × pᵃ_v, pᵃ_v).
                 let (pw, pv) = split(&pa);
-                parent.bias += stack(&(pw + r.cross(&pv)), &pv);
+                before[p].bias += stack(&(pw + r.cross(&pv)), &pv);
             }
         }
         // Pass 3, parents first: V̇ = X V̇_p + c + S q̈, q̈ = (u − Uᵀ a′)/D.
