@@ -24,10 +24,26 @@
 //! fixed: no S,  c = (0, ω_p × (ω_p × r)).
 //! Joint efforts and damping are already body forces in f, so the joint
 //! force along S is 0 in the recursion.
+//!
+//! The same recursion with no applied load and c = the joint's position
+//! error correction e_j (`position_correction`) gives the Gauss–Newton step
+//! of the position projection, Δ = argmin ‖Δ‖_M over Δ_b = X Δ_p + S δq + e_j
+//! (Gauss's principle with Δ as the "acceleration"): the min-norm solution of
+//! G Δ = −g, Δ = −M⁻¹Gᵀ(G M⁻¹ Gᵀ)⁻¹ g, up to O(|g|²) (the tree's motion
+//! subspace is G's null space on the manifold, and e_j fixes the joint's
+//! equations to first order). With the child frame's origin P_c, the parent
+//! frame's P_p, e = P_c − P_p, and frame axes c_k, p_k (world):
+//!   e_j = (δφ, −e⊥ + δφ × (R_b − P_c)),
+//! revolute/continuous δφ = c_3 × p_3 (child axis onto the parent's), e⊥ = e;
+//! fixed δφ = ½ Σ_k c_k × p_k (child frame onto the parent's: for
+//! c_k = (1 + φ~) p_k, Σ_k p_k × c_k = 2φ + O(φ²)), e⊥ = e;
+//! prismatic δφ as fixed, e⊥ = (e·p_1) p_1 + (e·p_2) p_2 (the part off the axis).
 
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 
-use crate::model::{DriveKind, JointKind, Model, RigidInertia};
+use crate::model::{Attachment, DriveKind, JointKind, Model, RigidInertia};
+
+use super::constraints::axis_basis;
 
 use super::Workspace;
 
@@ -36,6 +52,9 @@ use super::Workspace;
 pub struct ArticulatedTree {
     /// Every parent before its children.
     nodes: Vec<Node>,
+    /// Whether the nodes' articulated inertias are those of the positions in
+    /// their `key`s (set by the first pass 2 at them).
+    articulated: bool,
 }
 
 /// One body of the recursion and its joint to the parent.
@@ -56,6 +75,17 @@ struct Node {
     u: f64,
     r: Vector3<f64>,
     acc: Vector6<f64>,
+    /// The position error correction e_j of the joint (`position_errors`).
+    fix: Vector6<f64>,
+    /// The position (R, A) of the body at the last pass 2 that computed the
+    /// articulated inertia (`inertia` after it, U and D): a pass at
+    /// bit-identical positions (the velocity projection, then the next
+    /// step's first stage) reuses them, since they depend on nothing else.
+    key: (Vector3<f64>, Matrix3<f64>),
+    /// The joint frames in their bodies' frames (constant): origins s̄₀ and
+    /// basis vectors C̄ a_k (columns) of the parent and the child side.
+    origin: [Vector3<f64>; 2],
+    basis: [Matrix3<f64>; 2],
 }
 
 impl ArticulatedTree {
@@ -117,7 +147,23 @@ impl ArticulatedTree {
         }
         let nodes = order
             .iter()
-            .map(|&b| Node {
+            .map(|&b| {
+                let j = &model.joints[joint[b]];
+                let basis = axis_basis(&j.axis);
+                let side = |att: &Attachment| {
+                    let [a1, a2, a] = basis.map(|d| att.frame.rotation * d);
+                    Matrix3::from_columns(&[a1, a2, a])
+                };
+                (
+                    b,
+                    [
+                        j.parent.frame.translation.vector,
+                        j.child.frame.translation.vector,
+                    ],
+                    [side(&j.parent), side(&j.child)],
+                )
+            })
+            .map(|(b, origin, basis)| Node {
                 body: b,
                 parent: parent[b].map(|p| (p, index[p])),
                 joint: joint[b],
@@ -130,16 +176,23 @@ impl ArticulatedTree {
                 u: 0.0,
                 r: Vector3::zeros(),
                 acc: Vector6::zeros(),
+                fix: Vector6::zeros(),
+                key: (Vector3::zeros(), Matrix3::zeros()),
+                origin,
+                basis,
             })
             .collect();
-        Some(ArticulatedTree { nodes })
+        Some(ArticulatedTree {
+            nodes,
+            articulated: false,
+        })
     }
 
     /// v̇ into `ws.vdot` from the kinematics, mass matrices and generalized
     /// forces in `ws`.
     pub fn accelerations(&mut self, model: &Model, ws: &mut Workspace) {
-        self.set_up(model, ws, Load::Forces);
-        self.solve();
+        let fresh = self.set_up(model, ws, Load::Forces);
+        self.solve(fresh);
         let mut vdot = std::mem::take(&mut ws.vdot);
         self.write(ws, &mut vdot);
         ws.vdot = vdot;
@@ -152,19 +205,99 @@ impl ArticulatedTree {
     /// It equals the saddle-point velocity projection on the manifold when
     /// ∂g/∂t = 0, which holds here (no prescribed joints).
     pub fn project_velocities(&mut self, model: &Model, ws: &Workspace, v: &mut DVector<f64>) {
-        self.set_up(model, ws, Load::Momenta);
-        self.solve();
+        let fresh = self.set_up(model, ws, Load::Momenta);
+        self.solve(fresh);
         self.write(ws, v);
+    }
+
+    /// The joints' position errors at the kinematics in `ws`: returns the
+    /// largest |g_i| (NaN if any is not finite) of the joint equations (docs/theory.md §6: the rows of
+    /// `constraints`, (P_c − P_p)_i, d·p_k and p_k·c_l, here from the frame
+    /// origins and axes directly) and keeps each joint's correction e_j for
+    /// `position_correction`.
+    pub fn position_errors(&mut self, model: &Model, ws: &Workspace) -> f64 {
+        let (mut max, mut finite) = (0.0_f64, true);
+        for node in &mut self.nodes {
+            let bk = &ws.bodies[node.body];
+            let joint = &model.joints[node.joint];
+            let (r_p, rot_p) = match node.parent {
+                Some((p, _)) => (ws.bodies[p].r_world, ws.bodies[p].rotation),
+                None => (Vector3::zeros(), Matrix3::identity()),
+            };
+            let [p_basis, c_basis] = &node.basis;
+            let p_axis = |k: usize| rot_p * p_basis.column(k);
+            let c_axis = |k: usize| bk.rotation * c_basis.column(k);
+            let pc = bk.r_world + bk.rotation * node.origin[1];
+            let e = pc - (r_p + rot_p * node.origin[0]);
+            let (dphi, e_perp, worst) = match joint.kind {
+                JointKind::Revolute | JointKind::Continuous => {
+                    let (ca, pa) = (c_axis(2), p_axis(2));
+                    let worst = e
+                        .amax()
+                        .max(p_axis(0).dot(&ca).abs())
+                        .max(p_axis(1).dot(&ca).abs());
+                    (ca.cross(&pa), e, worst)
+                }
+                JointKind::Fixed | JointKind::Prismatic => {
+                    let p = [p_axis(0), p_axis(1), p_axis(2)];
+                    let c = [c_axis(0), c_axis(1), c_axis(2)];
+                    let angular = p[0]
+                        .dot(&c[2])
+                        .abs()
+                        .max(p[1].dot(&c[2]).abs())
+                        .max(p[0].dot(&c[1]).abs());
+                    let dphi = (c[0].cross(&p[0]) + c[1].cross(&p[1]) + c[2].cross(&p[2])) * 0.5;
+                    if joint.kind == JointKind::Fixed {
+                        (dphi, e, e.amax().max(angular))
+                    } else {
+                        let (e1, e2) = (e.dot(&p[0]), e.dot(&p[1]));
+                        let worst = e1.abs().max(e2.abs()).max(angular);
+                        (dphi, p[0] * e1 + p[1] * e2, worst)
+                    }
+                }
+                // `for_model` admits no other joint into the tree.
+                JointKind::Spherical | JointKind::Floating | JointKind::Planar => {
+                    unreachable!("not a tree joint of the recursion")
+                }
+            };
+            node.fix = stack(&dphi, &(dphi.cross(&(bk.r_world - pc)) - e_perp));
+            max = max.max(worst);
+            finite &= worst.is_finite();
+        }
+        if finite {
+            max
+        } else {
+            f64::NAN
+        }
+    }
+
+    /// The Gauss–Newton position step Δ (state coordinates) into `delta`
+    /// from the corrections of the last `position_errors`, at the same
+    /// kinematics: the recursion with no load and c = e_j.
+    pub fn position_correction(&mut self, model: &Model, ws: &Workspace, delta: &mut DVector<f64>) {
+        let fresh = self.set_up(model, ws, Load::Correction);
+        self.solve(fresh);
+        self.write(ws, delta);
     }
 
     /// Pass 1 (any order): spatial inertia, the applied load as bias
     /// p = −F, and S, c and r of each body's joint.
-    fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) {
+    /// Returns whether the positions differ from those of the last pass 2
+    /// (the articulated inertias are to be computed anew).
+    fn set_up(&mut self, model: &Model, ws: &Workspace, load: Load) -> bool {
+        let fresh = !self.articulated
+            || self.nodes.iter().any(|n| {
+                let bk = &ws.bodies[n.body];
+                n.key != (bk.r_world, bk.rotation)
+            });
+        self.articulated = true;
         for node in &mut self.nodes {
             let b = node.body;
             let bk = &ws.bodies[b];
             let a = &bk.rotation;
-            let inertia = spatial_inertia(&model.bodies[b].inertia, a);
+            // The spatial inertia, for pass 2 and the momenta.
+            let spatial = (fresh || matches!(load, Load::Momenta))
+                .then(|| spatial_inertia(&model.bodies[b].inertia, a));
             let w_b = a * bk.omega_body;
             node.bias = -match load {
                 Load::Forces => {
@@ -172,9 +305,15 @@ impl ArticulatedTree {
                     let torque = a * ws.force.fixed_rows::<3>(o + 3);
                     stack(&torque, &ws.force.fixed_rows::<3>(o).into_owned())
                 }
-                Load::Momenta => inertia * stack(&w_b, &bk.rdot_world),
+                Load::Momenta => {
+                    spatial.expect("computed for the momenta") * stack(&w_b, &bk.rdot_world)
+                }
+                Load::Correction => Vector6::zeros(),
             };
-            node.inertia = inertia;
+            if let (true, Some(spatial)) = (fresh, spatial) {
+                node.inertia = spatial;
+                node.key = (bk.r_world, *a);
+            }
 
             let joint = &model.joints[node.joint];
             let (r_p, w_p, v_p, rot_p) = match node.parent {
@@ -194,12 +333,12 @@ impl ArticulatedTree {
                     Matrix3::identity(),
                 ),
             };
-            let joint_point = bk.r_world + a * joint.child.frame.translation.vector;
+            let joint_point = bk.r_world + a * node.origin[1];
             let d_p = joint_point - r_p;
             let d_b = bk.r_world - joint_point;
             let r = bk.r_world - r_p;
             node.r = r;
-            let z = rot_p * (joint.parent.frame.rotation * ws.compiled.joint_basis[node.joint][2]);
+            let z = rot_p * node.basis[0].column(2);
             let zero = Vector3::zeros();
             node.s = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => stack(&z, &z.cross(&d_b)),
@@ -209,9 +348,11 @@ impl ArticulatedTree {
                 | JointKind::Floating
                 | JointKind::Planar => Vector6::zeros(),
             };
-            // The velocity-product terms c; the momenta carry none.
+            // The velocity-product terms c; the momenta carry none, the
+            // position correction its joint's e_j.
             node.c = match (load, joint.kind) {
                 (Load::Momenta, _) => Vector6::zeros(),
+                (Load::Correction, _) => node.fix,
                 (Load::Forces, JointKind::Revolute | JointKind::Continuous) => {
                     let rate = z.dot(&(w_b - w_p));
                     let wz = w_p.cross(&z) * rate;
@@ -235,35 +376,50 @@ impl ArticulatedTree {
                 ) => stack(&zero, &w_p.cross(&w_p.cross(&r))),
             };
         }
+        fresh
     }
 
-    /// Passes 2 and 3 into each node's `acc`.
-    fn solve(&mut self) {
+    /// Passes 2 and 3 into each node's `acc`; the articulated inertias
+    /// only if `fresh` (else those of the last pass at these positions).
+    fn solve(&mut self, fresh: bool) {
         // Pass 2, children first: articulated inertias and bias forces,
         //   U = I S, D = Sᵀ U, u = −Sᵀ p,
         //   Iᵃ = I − U Uᵀ/D, pᵃ = p + Iᵃ c + U u/D, passed on as Xᵀ Iᵃ X, Xᵀ pᵃ.
+        // The inertias (positions only) and the bias forces (the load) in
+        // two sweeps, each sum in the same order as in one.
+        if fresh {
+            for k in (0..self.nodes.len()).rev() {
+                let (before, rest) = self.nodes.split_at_mut(k);
+                let node = &mut rest[0];
+                let s = node.s;
+                if s != Vector6::zeros() {
+                    let u_vec = node.inertia * s;
+                    let d = s.dot(&u_vec);
+                    node.inertia -= u_vec * u_vec.transpose() / d;
+                    (node.u_vec, node.d) = (u_vec, d);
+                }
+                if let Some((_, p)) = node.parent {
+                    before[p].inertia += transform_inertia(&node.inertia, &node.r);
+                }
+            }
+        }
         for k in (0..self.nodes.len()).rev() {
             let (before, rest) = self.nodes.split_at_mut(k);
             let node = &mut rest[0];
-            let (mut ia, mut pa) = (node.inertia, node.bias);
+            let (ia, mut pa) = (&node.inertia, node.bias);
             let s = node.s;
             if s != Vector6::zeros() {
-                let u_vec = ia * s;
-                let d = s.dot(&u_vec);
                 let u = -s.dot(&pa);
-                ia -= u_vec * u_vec.transpose() / d;
-                pa += ia * node.c + u_vec * (u / d);
-                (node.u_vec, node.d, node.u) = (u_vec, d, u);
+                pa += ia * node.c + node.u_vec * (u / node.d);
+                node.u = u;
             } else {
                 pa += ia * node.c;
             }
             if let Some((_, p)) = node.parent {
                 let r = node.r;
-                let parent = &mut before[p];
-                parent.inertia += transform_inertia(&ia, &r);
                 // Xᵀ pᵃ = (pᵃ_ω + r × pᵃ_v, pᵃ_v).
                 let (pw, pv) = split(&pa);
-                parent.bias += stack(&(pw + r.cross(&pv)), &pv);
+                before[p].bias += stack(&(pw + r.cross(&pv)), &pv);
             }
         }
         // Pass 3, parents first: V̇ = X V̇_p + c + S q̈, q̈ = (u − Uᵀ a′)/D.
@@ -297,11 +453,13 @@ impl ArticulatedTree {
 }
 
 /// What the recursion is loaded with: the generalized forces (accelerations
-/// out) or the bodies' momenta (projected velocities out).
+/// out), the bodies' momenta (projected velocities out) or nothing but the
+/// joints' position corrections (the Gauss–Newton step out).
 #[derive(Debug, Clone, Copy)]
 enum Load {
     Forces,
     Momenta,
+    Correction,
 }
 
 /// The spatial inertia at the body origin, world frame, (ω, v) order:
@@ -332,20 +490,50 @@ fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
 }
 
 /// Xᵀ I X for X = [[1, 0], [K, 1]], K = −r~: with I = [[A, B], [Bᵀ, C]],
-///   [[A + KᵀBᵀ + B K + KᵀC K, B + KᵀC], [Bᵀ + C K, C]].
+///   [[A + B′K + (B K)ᵀ, B′], [B′ᵀ, C]],  B′ = B + KᵀC
+/// (A + B K + KᵀBᵀ + KᵀC K, with B′K = B K + KᵀC K). The products by the
+/// skew K are cross products: row i of M K is (r × m_i)ᵀ (m_i row i of M),
+/// column j of KᵀM = r~M is r × M_j.
 fn transform_inertia(i: &Matrix6<f64>, r: &Vector3<f64>) -> Matrix6<f64> {
     let a = i.fixed_view::<3, 3>(0, 0);
     let b = i.fixed_view::<3, 3>(0, 3);
     let c = i.fixed_view::<3, 3>(3, 3);
-    let k = -r.cross_matrix();
-    let kt = k.transpose();
-    let b_plus = b + kt * c;
+    let times_k = |m: &Matrix3<f64>| {
+        let row = |k: usize| r.cross(&m.row(k).transpose()).transpose();
+        Matrix3::from_rows(&[row(0), row(1), row(2)])
+    };
+    let b: Matrix3<f64> = b.into_owned();
+    let c: Matrix3<f64> = c.into_owned();
+    let b_plus = b + Matrix3::from_columns(&[
+        r.cross(&c.column(0)),
+        r.cross(&c.column(1)),
+        r.cross(&c.column(2)),
+    ]);
+    let bk = times_k(&b);
     let mut out = Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(a + b * k + kt * (b.transpose() + c * k)));
+        .copy_from(&(a + times_k(&b_plus) + bk.transpose()));
     out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b_plus);
     out.fixed_view_mut::<3, 3>(3, 0)
         .copy_from(&b_plus.transpose());
     out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `transform_inertia` against the dense product Xᵀ I X.
+    #[test]
+    fn transform_inertia_is_the_dense_congruence() {
+        let m = Matrix6::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37).sin());
+        let inertia = m * m.transpose() + Matrix6::identity();
+        let r = Vector3::new(0.3, -1.2, 0.7);
+        let mut x = Matrix6::identity();
+        x.fixed_view_mut::<3, 3>(3, 0).copy_from(&-r.cross_matrix());
+        let dense = x.transpose() * inertia * x;
+        let d = (transform_inertia(&inertia, &r) - dense).amax();
+        assert!(d < 1e-14 * dense.amax(), "differs by {d:.2e}");
+    }
 }
