@@ -47,28 +47,82 @@ pub fn servo_effort(
     q: f64,
     rate: f64,
 ) -> f64 {
+    servo_law(drive, limit, rotational, set, q, rate).effort
+}
+
+/// The local slope of `servo_effort` at (q, rate): stiffness −∂τ/∂q and
+/// damping −∂τ/∂q̇ of the branch the law is on there. Unclamped (k_p, k_d)
+/// in position mode and (0, k_d) in velocity mode; (0, k_d) while the rate
+/// bound v_max holds v*; (0, 0) while τ_max holds τ, in effort mode and for
+/// an inactive servo. (The generalized-α iteration matrix's servo rows.)
+pub fn servo_slope(
+    drive: &CommandDrive,
+    limit: Option<&JointLimit>,
+    rotational: bool,
+    set: &Setpoint,
+    q: f64,
+    rate: f64,
+) -> (f64, f64) {
+    let law = servo_law(drive, limit, rotational, set, q, rate);
+    (law.stiffness, law.damping)
+}
+
+/// τ and its local slope.
+struct ServoLaw {
+    effort: f64,
+    stiffness: f64,
+    damping: f64,
+}
+
+fn servo_law(
+    drive: &CommandDrive,
+    limit: Option<&JointLimit>,
+    rotational: bool,
+    set: &Setpoint,
+    q: f64,
+    rate: f64,
+) -> ServoLaw {
     if drive.mode == CommandMode::Effort || !set.servo {
-        return set.effort;
+        return ServoLaw {
+            effort: set.effort,
+            stiffness: 0.0,
+            damping: 0.0,
+        };
     }
+    // (bounded value, whether the bound holds it)
     let bound = |v: f64, max: Option<f64>| match max.filter(|m| *m > 0.0) {
-        Some(m) => v.clamp(-m, m),
-        None => v,
+        Some(m) => (v.clamp(-m, m), v.abs() > m),
+        None => (v, false),
     };
     let v_max = limit.map(|l| l.velocity);
     let tau_max = limit.map(|l| l.effort);
-    let wanted_rate = match drive.mode {
+    let (wanted_rate, stiffness) = match drive.mode {
         CommandMode::Position => {
             let q = if rotational {
                 unwrap_angle(set.position, q)
             } else {
                 q
             };
-            set.velocity + drive.kp / drive.kd * (set.position - q)
+            (
+                set.velocity + drive.kp / drive.kd * (set.position - q),
+                drive.kp,
+            )
         }
-        _ => set.velocity,
+        _ => (set.velocity, 0.0),
     };
-    let tau = drive.kd * (bound(wanted_rate, v_max) - rate) + set.effort;
-    bound(tau, tau_max)
+    let (v_star, rate_bound) = bound(wanted_rate, v_max);
+    let (effort, effort_bound) = bound(drive.kd * (v_star - rate) + set.effort, tau_max);
+    let stiffness = if rate_bound || effort_bound {
+        0.0
+    } else {
+        stiffness
+    };
+    let damping = if effort_bound { 0.0 } else { drive.kd };
+    ServoLaw {
+        effort,
+        stiffness,
+        damping,
+    }
 }
 
 #[cfg(test)]
@@ -157,5 +211,45 @@ mod tests {
             ..at(1.0, 1.0, 0.25)
         };
         assert_eq!(servo_effort(&PD, None, true, &set, 0.0, 0.0), 0.25);
+    }
+
+    /// The slope against central differences of `servo_effort` on each
+    /// branch: unclamped, rate-bounded, effort-bounded, velocity mode.
+    #[test]
+    fn slope_is_the_derivative_of_the_effort() {
+        let d = 1e-6;
+        let vel = CommandDrive {
+            mode: CommandMode::Velocity,
+            kp: 0.0,
+            ..PD
+        };
+        let cases = [
+            (PD, None, at(0.5, 0.1, 1.5), 0.2, -0.3, (100.0, 20.0)),
+            (
+                PD,
+                Some(limit(0.0, 2.0)),
+                at(1.0, 0.0, 0.0),
+                0.0,
+                0.5,
+                (0.0, 20.0),
+            ),
+            (
+                PD,
+                Some(limit(7.0, 0.0)),
+                at(1.0, 0.0, 0.0),
+                0.0,
+                0.0,
+                (0.0, 0.0),
+            ),
+            (vel, None, at(0.0, 3.0, 0.0), 0.4, 1.0, (0.0, 20.0)),
+        ];
+        for (drive, l, set, q, rate, expected) in cases {
+            let tau = |q, rate| servo_effort(&drive, l.as_ref(), true, &set, q, rate);
+            let k = -(tau(q + d, rate) - tau(q - d, rate)) / (2.0 * d);
+            let c = -(tau(q, rate + d) - tau(q, rate - d)) / (2.0 * d);
+            let slope = servo_slope(&drive, l.as_ref(), true, &set, q, rate);
+            assert_eq!(slope, expected);
+            assert!((k - slope.0).abs() < 1e-6 && (c - slope.1).abs() < 1e-6);
+        }
     }
 }

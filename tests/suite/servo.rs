@@ -336,3 +336,145 @@ fn a_servo_damper_on_a_flexible_link_sees_the_inertia_the_mode_leaves() {
         "ω_max = {omega:.6e} 1/s, k_d / I_eff = {expected:.6e} 1/s"
     );
 }
+
+/// The positions of `joints` every `every` s up to `t_end` under
+/// `overrides`, the joints' position servos holding 0 from t = 0; and the
+/// integrator's counters. `Err` with the message if a step fails.
+fn servo_hold(
+    scene: &Path,
+    overrides: &[String],
+    joints: &[&str],
+    (every, t_end): (f64, f64),
+) -> Result<(Vec<Vec<f64>>, flexdyn::integrate::IntegratorCounters), String> {
+    let mut sim = simulation(scene, overrides);
+    let mut controls = Controls::new(&sim.model);
+    let index: Vec<usize> = joints
+        .iter()
+        .map(|name| {
+            (sim.model.joints.iter().position(|j| j.name == *name))
+                .unwrap_or_else(|| panic!("no joint {name}"))
+        })
+        .collect();
+    for &ji in &index {
+        controls.servo[ji] = true;
+    }
+    let h = sim.config.step;
+    let per_sample = (every / h).round() as u64;
+    let samples = (t_end / every).round() as u64;
+    let mut out = Vec::new();
+    for _ in 0..samples {
+        for _ in 0..per_sample {
+            sim.step(&controls).map_err(|d| d.message)?;
+        }
+        let snap = sim.observe(&controls).unwrap();
+        out.push(index.iter().map(|&ji| snap.joints[ji].position).collect());
+    }
+    Ok((out, sim.integrator_counters()))
+}
+
+/// Largest difference over samples and joints, relative to the largest
+/// reference value.
+fn trajectory_error(q: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
+    let scale = reference
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    let diff = (q.iter().flatten().zip(reference.iter().flatten()))
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    diff / scale
+}
+
+fn with_integrator(integrator: &str, h: f64) -> Vec<String> {
+    vec![
+        "gravity=[0.0, -9.81, 0.0]".into(),
+        format!("solver.integrator={integrator}"),
+        format!("solver.step={h:?}"),
+    ]
+}
+
+/// The flexible two-link arm held horizontal by its two position servos
+/// (config/scenes/two_link_arm_servo.yaml: the elbow servo acts between the
+/// two links, the shoulder servo to the ground) against gravity in the arm's
+/// plane, released at rest: the links sag and vibrate while the servos
+/// take up the load (3.9 and 1.2 N·m, below the 20 N·m limit). Without the
+/// servo rows in the iteration matrix Newton diverged in the first step at
+/// every h from 1e-3 to 1e-4 s (k_d γ′/β′ ≈ 100 times the elbow's effective
+/// inertia). Reference: rk4 at 5e-6 s (rk4 at 1e-5 s agrees to 7e-13).
+/// Measured (`cargo test --release --test suite servo::generalized_alpha
+/// -- --nocapture`): largest deviation over 20 samples, relative to the
+/// largest angle, 1.3e-4 at h = 1e-3 s and 4.3e-5 at 5e-4 s (second order:
+/// the servo and the first bending modes resolved), 2.85 Newton iterations
+/// per step. Bounds: 3e-4 at 1e-3 s (2.3× the measurement), a ratio of at
+/// least 2.5 on halving h, at most 4 iterations per step.
+#[test]
+fn generalized_alpha_converges_with_a_servo_between_two_bodies() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/scenes/two_link_arm_servo.yaml");
+    let joints = ["shoulder", "elbow"];
+    let span = (0.01, 0.2);
+    let (reference, _) = servo_hold(&scene, &with_integrator("rk4", 5e-6), &joints, span).unwrap();
+    let run = |h: f64| {
+        let (q, c) = servo_hold(
+            &scene,
+            &with_integrator("generalized_alpha", h),
+            &joints,
+            span,
+        )
+        .unwrap_or_else(|m| panic!("h = {h}: {m}"));
+        let e = trajectory_error(&q, &reference);
+        let per_step = c.newton_iterations as f64 / c.accepted as f64;
+        eprintln!(
+            "generalized_alpha h = {h:e} s: relative error {e:.3e}, {per_step:.2} Newton iterations per step, {} factorisations, {} rejected",
+            c.factorizations, c.rejected
+        );
+        (e, per_step)
+    };
+    let (coarse, per_step) = run(1e-3);
+    let (fine, _) = run(5e-4);
+    assert!(coarse < 3e-4, "relative error {coarse:.3e} at h = 1e-3 s");
+    assert!(
+        coarse / fine > 2.5,
+        "errors {coarse:.3e} → {fine:.3e} on halving h"
+    );
+    assert!(per_step <= 4.0, "{per_step} Newton iterations per step");
+}
+
+/// The steel strip of tests/data/servo_strip.yaml on its hub servo (to the
+/// ground, k_p = 486800 N·m/rad, k_d = 309 N·m·s/rad) held at 0 against
+/// gravity in its plane, released at rest. Without the servo row Newton
+/// diverged in the first step at every h from 1e-3 to 1e-4 s (the h the
+/// limitation was seen at). Reference: rk4 at 5e-6 s (rk4 at 1e-5 s gives
+/// the same samples to the last digit). Measured: relative error 7.6e-5 at
+/// h = 1e-4 s, 4.7e-4 at 2.5e-4 s (ratio 6.2, second order: 6.25), 1.84
+/// Newton iterations per step. Bounds: 2e-4 at 1e-4 s (2.6× the
+/// measurement), a ratio of at least 4, at most 3 iterations per step.
+#[test]
+fn generalized_alpha_converges_with_a_servo_to_the_ground() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/servo_strip.yaml");
+    let joints = ["hub"];
+    let span = (0.005, 0.05);
+    let overrides = |integrator: &str, h: f64| {
+        let mut o = with_integrator(integrator, h);
+        o.push("effects=[elasticity, modal_damping, gravity]".into());
+        o
+    };
+    let (reference, _) = servo_hold(&scene, &overrides("rk4", 5e-6), &joints, span).unwrap();
+    let run = |h: f64| {
+        let (q, c) = servo_hold(&scene, &overrides("generalized_alpha", h), &joints, span)
+            .unwrap_or_else(|m| panic!("h = {h}: {m}"));
+        let e = trajectory_error(&q, &reference);
+        let per_step = c.newton_iterations as f64 / c.accepted as f64;
+        eprintln!(
+            "generalized_alpha h = {h:e} s: relative error {e:.3e}, {per_step:.2} Newton iterations per step, {} factorisations, {} rejected",
+            c.factorizations, c.rejected
+        );
+        (e, per_step)
+    };
+    let (fine, per_step) = run(1e-4);
+    let (coarse, _) = run(2.5e-4);
+    assert!(fine < 2e-4, "relative error {fine:.3e} at h = 1e-4 s");
+    assert!(
+        coarse / fine > 4.0,
+        "errors {coarse:.3e} → {fine:.3e} from h = 2.5e-4 to 1e-4 s"
+    );
+    assert!(per_step <= 3.0, "{per_step} Newton iterations per step");
+}
