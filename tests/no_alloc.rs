@@ -175,3 +175,38 @@ fn reordered_loop_step_allocates_nothing() {
     assert_method_allocates_nothing(galpha, model(), Stabilization::None);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Generalized-α with joint servos in its iteration matrix (the two-link
+/// arm's two position servos, acting, held against gravity in the arm's
+/// plane): the servo rows' Woodbury solve and factorisation reuse their
+/// preallocated matrices.
+#[test]
+fn generalized_alpha_with_servos_allocates_nothing() {
+    let scene = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("config/scenes/two_link_arm_servo.yaml");
+    let overrides = [
+        "gravity=[0.0, -9.81, 0.0]".to_string(),
+        "solver.integrator=generalized_alpha".to_string(),
+        "solver.step=1e-3".to_string(),
+    ];
+    let loaded = flexdyn::load::load_scene(&scene, &overrides).expect("loads");
+    let config = loaded.scene.solver.config();
+    let initial = loaded.initial_conditions();
+    let mut sim = Simulation::new(loaded.model, config, &initial).expect("assembles");
+    let mut controls = Controls::new(&sim.model);
+    controls.servo.fill(true);
+    for _ in 0..10 {
+        sim.step(&controls).expect("no divergence");
+    }
+    let before = sim.integrator_counters().factorizations;
+    let n = allocations(|| {
+        for _ in 0..100 {
+            sim.step(&controls).expect("no divergence");
+        }
+    });
+    let factorizations = sim.integrator_counters().factorizations - before;
+    assert_eq!(
+        n, 0,
+        "{n} allocations in 100 steps ({factorizations} factorisations)"
+    );
+}
