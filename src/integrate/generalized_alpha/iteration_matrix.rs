@@ -32,11 +32,12 @@
 //! `apply_joint_effort`), with local slope −∂τ/∂θ = k, −∂τ/∂θ̇ = d
 //! (`servo_slope`): its tangent adds g_sᵀ c g_s to Ĥ, c = (k + γ' d)/β'.
 //! A servo between two bodies couples them, so it is not put into Ĥ's
-//! blocks but kept as a rank-one term: with U = [√c₁ g_s₁ᵀ …] (nv × n_s)
-//! the matrix is A + B Bᵀ, A the joint-row matrix above, B = [U; 0]. That
-//! is the compliant-row system [Ĥ Gᵀ Uᵀ…; G 0 0; Uᵀ 0 −I] with the servo
-//! rows eliminated after the joint rows (the same solution as adding them
-//! to S with 1/c on their diagonal; the envelope keeps its structure).
+//! blocks but kept as a rank-one term per servo: with U = [√c₁ g_s₁ᵀ …]
+//! (nv × n_s) the matrix is A + B Bᵀ, A the joint-row matrix above,
+//! B = [U; 0]. That is the compliant-row system [Ĥ Gᵀ U; G 0 0; Uᵀ 0 −I]
+//! (a servo row g_s with −1/c on its diagonal, scaled by √c) with the servo
+//! rows eliminated after the joint rows: the same solution as adding them
+//! to S = G Ĥ⁻¹ Gᵀ, while the envelope keeps its structure.
 //! The Sherman–Morrison–Woodbury identity (Golub & Van Loan, Matrix
 //! Computations, 4th ed., §2.1.4) gives
 //!
@@ -45,7 +46,7 @@
 //! where Bᵀ Y = Uᵀ Y_x = Uᵀ P U with P = Ĥ⁻¹ − Ĥ⁻¹Gᵀ S⁻¹ G Ĥ⁻¹ ⪰ 0, so
 //! W = I + Bᵀ Y is symmetric positive definite (a dense n_s × n_s Cholesky,
 //! n_s the servos). Y costs n_s solves at factorisation, each Newton
-//! correction 2 n_s (nv + m) more multiply-adds. A saturated servo has
+//! correction n_s (2 nv + m) more multiply-adds. A saturated servo has
 //! c = 0: its column is 0 and its row of W the identity.
 
 use nalgebra::{DMatrix, DVector, Matrix3};
