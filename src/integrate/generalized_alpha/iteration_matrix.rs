@@ -57,7 +57,7 @@ use crate::dynamics::kinematics::frame_kinematics;
 use crate::dynamics::kkt::EnvelopeLdl;
 use crate::dynamics::mass_matrix::BodyMassFactor;
 use crate::dynamics::saddle_point::{add_y_times, factor_schur, yt_times};
-use crate::dynamics::servo::servo_slope;
+use crate::dynamics::servo::{servo_slope, Setpoint};
 use crate::dynamics::{apply_joint_effort, Workspace};
 use crate::model::{DriveKind, Effect, JointKind, Model};
 
@@ -98,11 +98,11 @@ struct ServoRows {
 
 impl ServoRows {
     fn new(ws: &Workspace) -> Self {
-        let joints: Vec<usize> = (ws.joint_drive.iter().enumerate())
+        let joints: Vec<usize> = (ws.compiled.joint_drive.iter().enumerate())
             .filter(|(_, d)| matches!(d, Some(DriveKind::Command(c)) if c.is_servo()))
             .map(|(ji, _)| ji)
             .collect();
-        let (ns, nv, m) = (joints.len(), ws.layout.nv, ws.lambda.len());
+        let (ns, nv, m) = (joints.len(), ws.compiled.layout.nv, ws.lambda.len());
         ServoRows {
             joints,
             u: DMatrix::zeros(nv, ns),
@@ -162,6 +162,7 @@ impl IterationMatrix {
     pub fn factor(
         &mut self,
         model: &Model,
+        commanded: &[Setpoint],
         ws: &mut Workspace,
         h: f64,
         beta_prime: f64,
@@ -195,7 +196,7 @@ impl IterationMatrix {
         std::mem::swap(&mut ws.l_inv_gt, &mut self.z);
         std::mem::swap(&mut ws.schur, &mut self.schur);
         if !self.servos.joints.is_empty() {
-            self.factor_servos(model, ws, beta_prime, gamma_prime);
+            self.factor_servos(model, commanded, ws, beta_prime, gamma_prime);
         }
         self.step = h;
         Ok(())
@@ -204,13 +205,23 @@ impl IterationMatrix {
     /// U at the workspace's kinematics and the servos' local slopes, then
     /// Y = A⁻¹ [U; 0] with the joint-row factorisation just built, and the
     /// Cholesky factor of W = I + Uᵀ Y_x.
-    fn factor_servos(&mut self, model: &Model, ws: &mut Workspace, bp: f64, gp: f64) {
+    fn factor_servos(
+        &mut self,
+        model: &Model,
+        commanded: &[Setpoint],
+        ws: &mut Workspace,
+        bp: f64,
+        gp: f64,
+    ) {
         let ns = self.servos.joints.len();
         for k in 0..ns {
             let ji = self.servos.joints[k];
             let joint = &model.joints[ji];
-            let set = ws.commanded[ji];
-            let slope = match (ws.joint_drive[ji], joint_coordinate_at(model, ws, ji)) {
+            let set = commanded[ji];
+            let slope = match (
+                ws.compiled.joint_drive[ji],
+                joint_coordinate_at(model, ws, ji),
+            ) {
                 (Some(DriveKind::Command(drive)), Some((q, rate))) => {
                     let rotational = joint.kind != JointKind::Prismatic;
                     servo_slope(&drive, joint.limit.as_ref(), rotational, &set, q, rate)
@@ -222,7 +233,7 @@ impl IterationMatrix {
             // workspace's force vector lent out and swapped back.
             let axis = parent_axis(
                 &frame_kinematics(model, &ws.bodies, &joint.parent),
-                &ws.joint_basis[ji],
+                &ws.compiled.joint_basis[ji],
             );
             let rows = &mut self.servos.column;
             std::mem::swap(&mut ws.force, rows);

@@ -236,7 +236,7 @@ impl GeneralizedAlpha {
             // singular configuration).
             let refactor = fresh && (k == 0 || rate > SLOW_CONTRACTION);
             if refactor {
-                if let Err(e) = self.matrix.factor(model, ws, h, bp, gp) {
+                if let Err(e) = self.matrix.factor(model, loads.commanded, ws, h, bp, gp) {
                     return Err(failure(k, ws, &self.residual, e));
                 }
                 self.counters.factorizations += 1;
