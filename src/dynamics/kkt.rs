@@ -55,11 +55,10 @@ pub struct EnvelopeLdl {
     l_cols: Vec<usize>,
     l_vals: Vec<f64>,
     l_start: Vec<usize>,
-    /// The same entries by columns (rows ascending): column k is
-    /// `col_start[k]..col_start[k] + col_len[k]` of `col_rows`/`col_vals`,
-    /// room for every row whose envelope reaches k.
-    col_rows: Vec<usize>,
-    col_vals: Vec<f64>,
+    /// The same entries by columns, as (row, l_ik) with rows ascending:
+    /// column k is `col_start[k]..col_start[k] + col_len[k]`, room for every
+    /// row whose envelope reaches k.
+    col_entries: Vec<(usize, f64)>,
     col_start: Vec<usize>,
     col_len: Vec<usize>,
     /// Σ_k u_ik l_jk accumulated per column j of the row being factorised
@@ -129,8 +128,7 @@ impl EnvelopeLdl {
             inv_d: vec![0.0; n],
             l_cols: vec![0; len],
             l_vals: vec![0.0; len],
-            col_rows: vec![0; len],
-            col_vals: vec![0.0; len],
+            col_entries: vec![(0, 0.0); len],
             col_start,
             col_len: vec![0; n],
             acc: vec![0.0; n],
@@ -163,8 +161,9 @@ impl EnvelopeLdl {
     /// block's rows are), cut at the diagonal: `None` if row j0 is
     /// factorised after row i, else the columns up to min(j0 + len − 1, i)
     /// in the factorised order. For callers that accumulate S by runs of
-    /// columns; the rows must lie inside the envelope.
-    #[inline]
+    /// columns; the rows must lie inside the envelope. Inlined: the
+    /// assembly of S calls it once per row of every block pair.
+    #[inline(always)]
     pub fn lower_span_mut(&mut self, i: usize, j0: usize, len: usize) -> Option<&mut [f64]> {
         if len == 0 {
             return Some(&mut []);
@@ -201,8 +200,7 @@ impl EnvelopeLdl {
             l_cols,
             l_vals,
             l_start,
-            col_rows,
-            col_vals,
+            col_entries,
             col_start,
             col_len,
             acc,
@@ -227,8 +225,8 @@ impl EnvelopeLdl {
                 l_cols[count] = j;
                 l_vals[count] = u;
                 count += 1;
-                let c = col_start[j]..col_start[j] + col_len[j];
-                for (&r, &l) in col_rows[c.clone()].iter().zip(&col_vals[c]) {
+                let c0 = col_start[j];
+                for &(r, l) in &col_entries[c0..c0 + col_len[j]] {
                     acc[r] += u * l;
                 }
             }
@@ -246,9 +244,7 @@ impl EnvelopeLdl {
                     l_cols[kept] = k;
                     l_vals[kept] = l;
                     kept += 1;
-                    let slot = col_start[k] + col_len[k];
-                    col_rows[slot] = i;
-                    col_vals[slot] = l;
+                    col_entries[col_start[k] + col_len[k]] = (i, l);
                     col_len[k] += 1;
                 }
             }
