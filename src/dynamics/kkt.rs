@@ -422,6 +422,63 @@ mod tests {
         assert!((&x - &x_ref).norm() < 1e-13, "{x} vs {x_ref}");
     }
 
+    /// Two uncoupled systems interleaved row by row (as a planar
+    /// mechanism's in-plane and out-of-plane equations are in S), so half
+    /// of the full envelope is exactly zero and stays zero in L, and the
+    /// second system has a duplicated equation: the solution equals dense
+    /// solves of the two systems separately, the duplicate dropped.
+    #[test]
+    fn interleaved_uncoupled_systems_solve_like_each_alone() {
+        // System a: tridiagonal SPD, 4 rows; system b: 3 rows, b2 = b1.
+        let sa = DMatrix::from_fn(4, 4, |i, j| match i.abs_diff(j) {
+            0 => 5.0 + i as f64,
+            1 => -1.5,
+            _ => 0.0,
+        });
+        let sb = DMatrix::from_row_slice(3, 3, &[4.0, 1.0, 1.0, 1.0, 3.0, 3.0, 1.0, 3.0, 3.0]);
+        // Rows of the whole: a0 b0 a1 b1 a2 b2 a3.
+        let which = [(0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (0, 3)];
+        let n = which.len();
+        let mut f = EnvelopeLdl::new(vec![0; n]);
+        for i in 0..n {
+            for j in 0..=i {
+                let ((si, ri), (sj, rj)) = (which[i], which[j]);
+                if si == sj {
+                    f.add(i, j, if si == 0 { sa[(ri, rj)] } else { sb[(ri, rj)] });
+                }
+            }
+        }
+        f.factor();
+        assert_eq!(f.dropped, 1);
+        let ba = DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);
+        let bb = DVector::from_vec(vec![2.0, 1.0, 1.0]);
+        let mut x = DVector::from_fn(n, |i, _| match which[i] {
+            (0, r) => ba[r],
+            (_, r) => bb[r],
+        });
+        f.solve_mut(&mut x);
+        let xa = sa.cholesky().expect("SPD").solve(&ba);
+        // b without its dependent last equation (λ = 0 there).
+        let xb = sb
+            .view((0, 0), (2, 2))
+            .into_owned()
+            .cholesky()
+            .expect("SPD");
+        let xb = xb.solve(&bb.rows(0, 2).into_owned());
+        for (i, &(sys, r)) in which.iter().enumerate() {
+            let reference = match (sys, r) {
+                (0, r) => xa[r],
+                (_, 2) => 0.0,
+                (_, r) => xb[r],
+            };
+            assert!(
+                (x[i] - reference).abs() < 1e-13,
+                "row {i}: {} vs {reference}",
+                x[i]
+            );
+        }
+    }
+
     #[test]
     #[should_panic(expected = "not a permutation")]
     fn positions_must_be_a_permutation() {
