@@ -55,11 +55,10 @@ pub struct EnvelopeLdl {
     l_cols: Vec<usize>,
     l_vals: Vec<f64>,
     l_start: Vec<usize>,
-    /// The same entries by columns (rows ascending): column k is
-    /// `col_start[k]..col_start[k] + col_len[k]` of `col_rows`/`col_vals`,
-    /// room for every row whose envelope reaches k.
-    col_rows: Vec<usize>,
-    col_vals: Vec<f64>,
+    /// The same entries by columns, as (row, l_ik) with rows ascending:
+    /// column k is `col_start[k]..col_start[k] + col_len[k]`, room for every
+    /// row whose envelope reaches k.
+    col_entries: Vec<(usize, f64)>,
     col_start: Vec<usize>,
     col_len: Vec<usize>,
     /// Σ_k u_ik l_jk accumulated per column j of the row being factorised
@@ -129,8 +128,7 @@ impl EnvelopeLdl {
             inv_d: vec![0.0; n],
             l_cols: vec![0; len],
             l_vals: vec![0.0; len],
-            col_rows: vec![0; len],
-            col_vals: vec![0.0; len],
+            col_entries: vec![(0, 0.0); len],
             col_start,
             col_len: vec![0; n],
             acc: vec![0.0; n],
@@ -163,8 +161,9 @@ impl EnvelopeLdl {
     /// block's rows are), cut at the diagonal: `None` if row j0 is
     /// factorised after row i, else the columns up to min(j0 + len − 1, i)
     /// in the factorised order. For callers that accumulate S by runs of
-    /// columns; the rows must lie inside the envelope.
-    #[inline]
+    /// columns; the rows must lie inside the envelope. Inlined: the
+    /// assembly of S calls it once per row of every block pair.
+    #[inline(always)]
     pub fn lower_span_mut(&mut self, i: usize, j0: usize, len: usize) -> Option<&mut [f64]> {
         if len == 0 {
             return Some(&mut []);
@@ -201,8 +200,7 @@ impl EnvelopeLdl {
             l_cols,
             l_vals,
             l_start,
-            col_rows,
-            col_vals,
+            col_entries,
             col_start,
             col_len,
             acc,
@@ -227,8 +225,8 @@ impl EnvelopeLdl {
                 l_cols[count] = j;
                 l_vals[count] = u;
                 count += 1;
-                let c = col_start[j]..col_start[j] + col_len[j];
-                for (&r, &l) in col_rows[c.clone()].iter().zip(&col_vals[c]) {
+                let c0 = col_start[j];
+                for &(r, l) in &col_entries[c0..c0 + col_len[j]] {
                     acc[r] += u * l;
                 }
             }
@@ -246,9 +244,7 @@ impl EnvelopeLdl {
                     l_cols[kept] = k;
                     l_vals[kept] = l;
                     kept += 1;
-                    let slot = col_start[k] + col_len[k];
-                    col_rows[slot] = i;
-                    col_vals[slot] = l;
+                    col_entries[col_start[k] + col_len[k]] = (i, l);
                     col_len[k] += 1;
                 }
             }
@@ -424,6 +420,63 @@ mod tests {
         f.solve_mut(&mut x);
         let x_ref = dense.cholesky().expect("SPD").solve(&b);
         assert!((&x - &x_ref).norm() < 1e-13, "{x} vs {x_ref}");
+    }
+
+    /// Two uncoupled systems interleaved row by row (as a planar
+    /// mechanism's in-plane and out-of-plane equations are in S), so half
+    /// of the full envelope is exactly zero and stays zero in L, and the
+    /// second system has a duplicated equation: the solution equals dense
+    /// solves of the two systems separately, the duplicate dropped.
+    #[test]
+    fn interleaved_uncoupled_systems_solve_like_each_alone() {
+        // System a: tridiagonal SPD, 4 rows; system b: 3 rows, b2 = b1.
+        let sa = DMatrix::from_fn(4, 4, |i, j| match i.abs_diff(j) {
+            0 => 5.0 + i as f64,
+            1 => -1.5,
+            _ => 0.0,
+        });
+        let sb = DMatrix::from_row_slice(3, 3, &[4.0, 1.0, 1.0, 1.0, 3.0, 3.0, 1.0, 3.0, 3.0]);
+        // Rows of the whole: a0 b0 a1 b1 a2 b2 a3.
+        let which = [(0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (0, 3)];
+        let n = which.len();
+        let mut f = EnvelopeLdl::new(vec![0; n]);
+        for i in 0..n {
+            for j in 0..=i {
+                let ((si, ri), (sj, rj)) = (which[i], which[j]);
+                if si == sj {
+                    f.add(i, j, if si == 0 { sa[(ri, rj)] } else { sb[(ri, rj)] });
+                }
+            }
+        }
+        f.factor();
+        assert_eq!(f.dropped, 1);
+        let ba = DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);
+        let bb = DVector::from_vec(vec![2.0, 1.0, 1.0]);
+        let mut x = DVector::from_fn(n, |i, _| match which[i] {
+            (0, r) => ba[r],
+            (_, r) => bb[r],
+        });
+        f.solve_mut(&mut x);
+        let xa = sa.cholesky().expect("SPD").solve(&ba);
+        // b without its dependent last equation (λ = 0 there).
+        let xb = sb
+            .view((0, 0), (2, 2))
+            .into_owned()
+            .cholesky()
+            .expect("SPD");
+        let xb = xb.solve(&bb.rows(0, 2).into_owned());
+        for (i, &(sys, r)) in which.iter().enumerate() {
+            let reference = match (sys, r) {
+                (0, r) => xa[r],
+                (_, 2) => 0.0,
+                (_, r) => xb[r],
+            };
+            assert!(
+                (x[i] - reference).abs() < 1e-13,
+                "row {i}: {} vs {reference}",
+                x[i]
+            );
+        }
     }
 
     #[test]
