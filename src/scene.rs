@@ -12,6 +12,7 @@ mod error;
 mod floating;
 mod names;
 mod patch;
+mod planar;
 mod solver;
 mod timing;
 
@@ -20,6 +21,7 @@ pub use error::SceneError;
 pub use floating::FloatingInitial;
 pub use names::{absolute_namespace, check_node_identity};
 pub use patch::{ScenePatch, Setting};
+pub use planar::PlanarInitial;
 pub use solver::{
     BaumgarteSettings, IntegratorKind, Named, ProjectionSettings, SolverSettings,
     StabilizationKind, UnknownName,
@@ -77,13 +79,15 @@ impl Default for Scene {
 }
 
 /// Initial joint coordinates (rad or m) and rates; joints not listed start
-/// at 0. Floating joints: pose and twist (not listed: the URDF pose, at rest).
+/// at 0. Floating joints: pose and twist; planar joints: pose and twist in
+/// the plane (not listed: the URDF pose, at rest).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Initial {
     pub positions: BTreeMap<String, f64>,
     pub velocities: BTreeMap<String, f64>,
     pub floating: BTreeMap<String, FloatingInitial>,
+    pub planar: BTreeMap<String, PlanarInitial>,
 }
 
 /// Outer-fibre bending strain the tube markers draw fully red (0 is blue),
@@ -242,6 +246,9 @@ impl Scene {
         }
         for (joint, start) in &self.initial.floating {
             start.validate(&format!("initial.floating.{joint}"))?;
+        }
+        for (joint, start) in &self.initial.planar {
+            start.validate(&format!("initial.planar.{joint}"))?;
         }
         check_node_identity(&self.ros.node_name, &self.ros.namespace)
             .map_err(|(key, message)| SceneError::new(format!("ros.{key}"), message))

@@ -3,7 +3,7 @@
 
 use crate::model::{Drive, Model};
 use crate::scene::Scene;
-use crate::sim::{FloatingStart, InitialConditions};
+use crate::sim::{FloatingStart, InitialConditions, PlanarStart};
 
 use super::Loaded;
 
@@ -21,7 +21,8 @@ pub fn drives(scene: &Scene, model: &Model) -> Vec<Drive> {
 }
 
 impl Loaded {
-    /// `initial.positions` / `initial.velocities` / `initial.floating` by joint index.
+    /// `initial.positions` / `initial.velocities` / `initial.floating` /
+    /// `initial.planar` by joint index.
     pub fn initial_conditions(&self) -> InitialConditions {
         let by_index = |m: &std::collections::BTreeMap<String, f64>| {
             m.iter()
@@ -41,6 +42,21 @@ impl Loaded {
                         pose: f.pose(),
                         linear_velocity: f.linear_velocity.into(),
                         angular_velocity: f.angular_velocity.into(),
+                    };
+                    self.model.joint_index(name).map(|j| (j, start))
+                })
+                .collect(),
+            planar: self
+                .scene
+                .initial
+                .planar
+                .iter()
+                .filter_map(|(name, p)| {
+                    let start = PlanarStart {
+                        position: p.position,
+                        angle: p.angle,
+                        linear_velocity: p.linear_velocity,
+                        angular_velocity: p.angular_velocity,
                     };
                     self.model.joint_index(name).map(|j| (j, start))
                 })

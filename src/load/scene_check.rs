@@ -10,7 +10,8 @@ use crate::model::{Effect, JointKind, Model};
 use crate::scene::{DriveKind, Scene};
 
 /// Every `drives` and `initial` key names a joint of `model` (from `urdf`)
-/// that has a coordinate, every `initial.floating` key a floating joint;
+/// that has a coordinate, every `initial.floating` key a floating joint,
+/// every `initial.planar` key a planar one;
 /// errors name the scene key and the joint.
 pub fn check_joint_names(
     scene_file: &Path,
@@ -36,8 +37,14 @@ pub fn check_joint_names(
                 .keys()
                 .map(|j| (format!("initial.velocities.{j}"), j, None)),
         );
-    for joint in scene.initial.floating.keys() {
-        let key = format!("initial.floating.{joint}");
+    let starts = (scene
+        .initial
+        .floating
+        .keys()
+        .map(|j| (j, JointKind::Floating)))
+    .chain(scene.initial.planar.keys().map(|j| (j, JointKind::Planar)));
+    for (joint, wanted) in starts {
+        let key = format!("initial.{}.{joint}", wanted.as_str());
         let Some(index) = model.joint_index(joint) else {
             return Err(Error::input(
                 scene_file,
@@ -46,12 +53,13 @@ pub fn check_joint_names(
             ));
         };
         let kind = model.joints[index].kind;
-        if kind != JointKind::Floating {
+        if kind != wanted {
+            let wanted = wanted.as_str();
             return Err(Error::input(
                 scene_file,
                 key,
                 format!(
-                    "joint '{joint}' is {}, not floating: a pose and twist are for floating joints",
+                    "joint '{joint}' is {}, not {wanted}: this start is for {wanted} joints",
                     kind.as_str()
                 ),
             ));

@@ -57,6 +57,15 @@ pub struct FloatingSummary {
     pub angular_velocity: [f64; 3],
 }
 
+/// A planar joint's child in its plane (docs/interface.md §5).
+#[derive(Debug, Serialize)]
+pub struct PlanarSummary {
+    pub position: [f64; 2],
+    pub angle: f64,
+    pub linear_velocity: [f64; 2],
+    pub angular_velocity: f64,
+}
+
 #[derive(Debug, Serialize)]
 pub struct FlexibleLinkSummary {
     pub modal_coordinates: Vec<f64>,
@@ -136,6 +145,9 @@ pub struct Summary {
     /// Floating joints by name (absent when the robot has none).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub floating: BTreeMap<String, FloatingSummary>,
+    /// Planar joints by name (absent when the robot has none).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub planar: BTreeMap<String, PlanarSummary>,
     pub flexible_links: BTreeMap<String, FlexibleLinkSummary>,
     pub residuals: ResidualSummary,
     pub energy: EnergySummary,
@@ -204,6 +216,21 @@ impl Summary {
                 )
             })
             .collect();
+        let planar = snap
+            .planar
+            .iter()
+            .map(|p| {
+                (
+                    p.joint.clone(),
+                    PlanarSummary {
+                        position: p.position,
+                        angle: p.angle,
+                        linear_velocity: p.linear_velocity,
+                        angular_velocity: p.angular_velocity,
+                    },
+                )
+            })
+            .collect();
         let flexible_links = snap
             .deformations
             .iter()
@@ -227,6 +254,7 @@ impl Summary {
             joints,
             links,
             floating,
+            planar,
             flexible_links,
             residuals: ResidualSummary {
                 position_max: stats.residual_position_max,

@@ -5,7 +5,8 @@
 //!
 //! A map value given for a group key (`--set solver={step: 1e-3}`,
 //! `--set initial.positions={a: 0.1}`) sets each key it lists and leaves the
-//! others as they were. `initial.floating.JOINT` is set as a whole entry.
+//! others as they were. `initial.floating.JOINT` and `initial.planar.JOINT`
+//! are set as a whole entry.
 
 use std::fmt;
 use std::path::PathBuf;
@@ -13,7 +14,9 @@ use std::path::PathBuf;
 use serde::de::DeserializeOwned;
 use serde_json::{json, Value};
 
-use super::{DriveKind, FloatingInitial, IntegratorKind, Scene, SceneError, StabilizationKind};
+use super::{
+    DriveKind, FloatingInitial, IntegratorKind, PlanarInitial, Scene, SceneError, StabilizationKind,
+};
 
 /// One scene key set to a typed value.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +32,8 @@ pub enum Setting {
     InitialVelocity(String, f64),
     /// `initial.floating.JOINT`: the whole entry (keys left out at their defaults).
     InitialFloating(String, FloatingInitial),
+    /// `initial.planar.JOINT`: the whole entry (keys left out at their defaults).
+    InitialPlanar(String, PlanarInitial),
     Drive(String, DriveKind),
     Integrator(IntegratorKind),
     Step(f64),
@@ -51,7 +56,7 @@ pub enum Setting {
 }
 
 /// Keys whose value is a map of further keys.
-const GROUPS: [&str; 10] = [
+const GROUPS: [&str; 11] = [
     "initial",
     "solver",
     "solver.baumgarte",
@@ -61,11 +66,12 @@ const GROUPS: [&str; 10] = [
     "initial.positions",
     "initial.velocities",
     "initial.floating",
+    "initial.planar",
     "drives",
 ];
 
 /// Every leaf key, for the message about an unknown one.
-const KEYS: [&str; 26] = [
+const KEYS: [&str; 27] = [
     "robot",
     "duration",
     "gravity",
@@ -74,6 +80,7 @@ const KEYS: [&str; 26] = [
     "initial.positions.JOINT",
     "initial.velocities.JOINT",
     "initial.floating.JOINT",
+    "initial.planar.JOINT",
     "drives.JOINT",
     "solver.integrator",
     "solver.step",
@@ -124,6 +131,12 @@ impl Setting {
         }
         if let Some(joint) = key.strip_prefix("initial.floating.") {
             return Ok(vec![Setting::InitialFloating(
+                joint.into(),
+                typed(key, value)?,
+            )]);
+        }
+        if let Some(joint) = key.strip_prefix("initial.planar.") {
+            return Ok(vec![Setting::InitialPlanar(
                 joint.into(),
                 typed(key, value)?,
             )]);
@@ -183,6 +196,9 @@ impl Setting {
             Setting::InitialFloating(j, f) => {
                 scene.initial.floating.insert(j.clone(), f.clone());
             }
+            Setting::InitialPlanar(j, p) => {
+                scene.initial.planar.insert(j.clone(), p.clone());
+            }
             Setting::Drive(j, d) => {
                 scene.drives.insert(j.clone(), *d);
             }
@@ -234,6 +250,7 @@ impl fmt::Display for Setting {
             Setting::InitialPosition(j, x) => (format!("initial.positions.{j}"), json!(x)),
             Setting::InitialVelocity(j, x) => (format!("initial.velocities.{j}"), json!(x)),
             Setting::InitialFloating(j, x) => return write!(f, "initial.floating.{j}={x:?}"),
+            Setting::InitialPlanar(j, x) => return write!(f, "initial.planar.{j}={x:?}"),
             Setting::Drive(j, d) => return write!(f, "drives.{j}={d:?}"),
             Setting::Integrator(k) => ("solver.integrator".into(), json!(k.as_str())),
             Setting::Step(h) => return write!(f, "solver.step={h:e}"),
@@ -343,6 +360,25 @@ mod tests {
             "{e}"
         );
         let e = scene(&["initial.floating.base={spin: 1}"]).unwrap_err();
+        assert!(e.to_string().contains("unknown field `spin`"), "{e}");
+    }
+
+    #[test]
+    fn a_planar_start_is_set_as_a_whole_and_checked() {
+        let s = scene(&[
+            "initial.planar.table={position: [0.5, -1], angle: 0.25}",
+            "initial.planar.table={linear_velocity: [0.4, 0], angular_velocity: 2}",
+        ])
+        .unwrap();
+        let p = &s.initial.planar["table"];
+        assert_eq!(p.linear_velocity, [0.4, 0.0]);
+        assert_eq!(p.angular_velocity, 2.0);
+        assert_eq!(p.position, [0.0, 0.0], "the later entry replaces the whole");
+        let e = scene(&["initial.planar.table={position: [1, 2, 3]}"]).unwrap_err();
+        assert!(e.to_string().contains("initial.planar.table"), "{e}");
+        let e = scene(&["initial.planar.table={angle: [0, 1]}"]).unwrap_err();
+        assert!(e.to_string().contains("initial.planar.table"), "{e}");
+        let e = scene(&["initial.planar.table={spin: 1}"]).unwrap_err();
         assert!(e.to_string().contains("unknown field `spin`"), "{e}");
     }
 

@@ -34,6 +34,8 @@ pub struct InitialConditions {
     pub velocities: BTreeMap<usize, f64>,
     /// Pose and twist of floating joints (others start at the URDF pose, at rest).
     pub floating: BTreeMap<usize, FloatingStart>,
+    /// Pose and twist of planar joints in their plane (others as floating ones).
+    pub planar: BTreeMap<usize, PlanarStart>,
 }
 
 /// The start of a floating joint's child, relative to the parent joint
@@ -47,6 +49,21 @@ pub struct FloatingStart {
     pub linear_velocity: Vector3<f64>,
     /// Angular velocity of the child relative to the parent, rad/s.
     pub angular_velocity: Vector3<f64>,
+}
+
+/// The start of a planar joint's child in the plane spanned by the joint
+/// basis (a₁, a₂) of its axis a, in the parent joint frame
+/// (docs/interface.md §2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanarStart {
+    /// Child link origin along (a₁, a₂), m.
+    pub position: [f64; 2],
+    /// Rotation of the child about a, rad.
+    pub angle: f64,
+    /// Velocity of the child link origin relative to the joint frame along (a₁, a₂), m/s.
+    pub linear_velocity: [f64; 2],
+    /// Angular velocity of the child relative to the parent about a, rad/s.
+    pub angular_velocity: f64,
 }
 
 /// Iterations the assembly may take (far from the manifold, more than a step's projection).
@@ -114,7 +131,7 @@ pub fn assemble_initial_state(
         // Without loops, or with every joint of a loop requested (values
         // consistent only at the end of the path): one Newton solve from
         // the tree configuration at the requested values.
-        tree_kinematics(model, &ws, &mut state, &value, &rate, &initial.floating)?;
+        tree_kinematics(model, &ws, &mut state, &value, &rate, initial)?;
         let report = close(model, &mut ws, &mut holds, &mut state, &|ji| {
             initial.positions.get(&ji).copied()
         })?;
@@ -195,14 +212,7 @@ fn assemble_by_continuation(
         }
     };
     let at = |s: f64| move |ji: usize| initial.positions.get(&ji).map(|_| scaled(ji, s));
-    tree_kinematics(
-        model,
-        ws,
-        state,
-        &|ji| scaled(ji, 0.0),
-        rate,
-        &initial.floating,
-    )?;
+    tree_kinematics(model, ws, state, &|ji| scaled(ji, 0.0), rate, initial)?;
     let report = close(model, ws, holds, state, &at(0.0))?;
     if !report.converged {
         return Err(not_assembled(
@@ -249,17 +259,18 @@ fn not_assembled(where_: &str, report: &ProjectionReport) -> SimError {
 }
 
 /// Place every body by the tree joints (breadth first from the ground), with
-/// joint values `value` and rates `rate`, floating joints at `floating`
-/// (planar ones, and floating ones not listed, at the joint frame, at
-/// rest relative to the parent); bodies undeformed.
+/// joint values `value` and rates `rate`, floating and planar joints at
+/// `initial.floating` and `initial.planar` (those not listed at the joint
+/// frame, at rest relative to the parent); bodies undeformed.
 fn tree_kinematics(
     model: &Model,
     ws: &Workspace,
     state: &mut State,
     value: &dyn Fn(usize) -> f64,
     rate: &dyn Fn(usize) -> f64,
-    floating: &BTreeMap<usize, FloatingStart>,
+    initial: &InitialConditions,
 ) -> Result<(), SimError> {
+    let floating = &initial.floating;
     let layout = &ws.compiled.layout;
     let nb = model.bodies.len();
     let mut placed = vec![false; nb];
@@ -284,6 +295,10 @@ fn tree_kinematics(
             };
             let basis = ws.compiled.joint_basis[ji];
             let axis = basis[2];
+            let planar = initial
+                .planar
+                .get(&ji)
+                .filter(|_| joint.kind == JointKind::Planar);
             let (q, qd) = (value(ji), rate(ji));
             let motion = match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => Isometry3::from_parts(
@@ -294,9 +309,14 @@ fn tree_kinematics(
                     Isometry3::from_parts(Translation3::from(axis * q), UnitQuaternion::identity())
                 }
                 JointKind::Floating => floating.get(&ji).map_or(Isometry3::identity(), |f| f.pose),
-                JointKind::Fixed | JointKind::Spherical | JointKind::Planar => {
-                    Isometry3::identity()
-                }
+                // d = a₁ x + a₂ y, rotation Rot(a, θ)
+                JointKind::Planar => planar.map_or(Isometry3::identity(), |p| {
+                    Isometry3::from_parts(
+                        Translation3::from(basis[0] * p.position[0] + basis[1] * p.position[1]),
+                        UnitQuaternion::from_scaled_axis(axis * p.angle),
+                    )
+                }),
+                JointKind::Fixed | JointKind::Spherical => Isometry3::identity(),
             };
             let joint_world = parent_pose * joint.parent.frame;
             let child_pose = joint_world * motion * joint.child.frame.inverse();
@@ -320,7 +340,18 @@ fn tree_kinematics(
                         w_c += joint_world.rotation * f.angular_velocity;
                     }
                 }
-                JointKind::Fixed | JointKind::Spherical | JointKind::Planar => {}
+                // as revolute about a, plus J (a₁ ẋ + a₂ ẏ)
+                JointKind::Planar => {
+                    if let Some(p) = planar {
+                        let [vx, vy] = p.linear_velocity;
+                        let w_rel = axis_w * p.angular_velocity;
+                        let pj = (joint_world * motion).translation.vector;
+                        v_c += joint_world.rotation * (basis[0] * vx + basis[1] * vy)
+                            + w_rel.cross(&(r_c - pj));
+                        w_c += w_rel;
+                    }
+                }
+                JointKind::Fixed | JointKind::Spherical => {}
             }
             pose[c] = child_pose;
             vel[c] = (v_c, w_c);

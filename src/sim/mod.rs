@@ -14,7 +14,7 @@ mod state;
 pub use controls::Controls;
 pub use divergence::{stability_estimate, StabilityEstimate};
 pub use error::SimError;
-pub use initial::{assemble_initial_state, FloatingStart, InitialConditions};
+pub use initial::{assemble_initial_state, FloatingStart, InitialConditions, PlanarStart};
 use joint_tracking::JointTracking;
 pub use joint_tracking::LimitExcursion;
 pub use snapshot::{snapshot, DeformationSample, JointSample, LinkPose, ResidualSample, Snapshot};

@@ -41,6 +41,22 @@ pub struct FloatingSample {
     pub angular_velocity: Vector3<f64>,
 }
 
+/// A planar joint's child in its plane: the quantities of the scene's
+/// `initial.planar` keys (docs/interface.md §2, §5), along the joint basis
+/// (a₁, a₂) of the axis a in the parent joint frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanarSample {
+    pub joint: String,
+    /// Child joint frame origin along (a₁, a₂), m.
+    pub position: [f64; 2],
+    /// Rotation of the child about a, rad in (−π, π].
+    pub angle: f64,
+    /// Velocity of the child origin relative to the joint frame along (a₁, a₂), m/s.
+    pub linear_velocity: [f64; 2],
+    /// Angular velocity of the child relative to the parent about a, rad/s.
+    pub angular_velocity: f64,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeformationSample {
     pub link: String,
@@ -76,6 +92,8 @@ pub struct Snapshot {
     pub links: Vec<LinkPose>,
     /// Every floating joint, in joint order.
     pub floating: Vec<FloatingSample>,
+    /// Every planar joint, in joint order.
+    pub planar: Vec<PlanarSample>,
     pub deformations: Vec<DeformationSample>,
     pub residuals: ResidualSample,
     pub energy: Energy,
@@ -172,6 +190,7 @@ pub fn snapshot(model: &Model, state: &State, commanded: &[Setpoint], ws: &Works
         joints,
         links,
         floating: floating_samples(model, ws),
+        planar: planar_samples(model, ws),
         deformations,
         residuals,
         energy: energy(model, state, ws),
@@ -204,6 +223,43 @@ fn floating_samples(model: &Model, ws: &Workspace) -> Vec<FloatingSample> {
                 linear_velocity: axes.transpose() * (bk.rdot_world - fp.vel - w_frame.cross(&d)),
                 angular_velocity: axes.transpose() * (bk.rotation * bk.omega_body - w_frame),
             })
+        })
+        .collect()
+}
+
+/// The planar joints' children in their planes. With p_k = J a_k and c₁ =
+/// C a₁ (J, C the parent and child joint frames' world axes, d = P_c − P
+/// their origins' offset): x = p₁·d, y = p₂·d, θ = atan2(c₁·p₂, c₁·p₁) (the
+/// revolute joint's angle), and their rates by the product rule
+/// (ẋ = ṗ₁·d + p₁·ḋ, θ̇ = (X Ẏ − Y Ẋ)/(X² + Y²) with X = c₁·p₁, Y = c₁·p₂).
+fn planar_samples(model: &Model, ws: &Workspace) -> Vec<PlanarSample> {
+    model
+        .joints
+        .iter()
+        .enumerate()
+        .filter(|(_, j)| j.kind == JointKind::Planar)
+        .map(|(ji, j)| {
+            let fp = frame_kinematics(model, &ws.bodies, &j.parent);
+            let fc = frame_kinematics(model, &ws.bodies, &j.child);
+            // A joint-frame vector u in world, and its rate.
+            let along = |axes: &[Vector3<f64>; 3], u: &Vector3<f64>| {
+                axes[0] * u[0] + axes[1] * u[1] + axes[2] * u[2]
+            };
+            let [a1, a2, _] = &ws.compiled.joint_basis[ji];
+            let (p1, p1d) = (along(&fp.axes, a1), along(&fp.axes_vel, a1));
+            let (p2, p2d) = (along(&fp.axes, a2), along(&fp.axes_vel, a2));
+            let (c1, c1d) = (along(&fc.axes, a1), along(&fc.axes_vel, a1));
+            let (d, dd) = (fc.pos - fp.pos, fc.vel - fp.vel);
+            let (x, y) = (c1.dot(&p1), c1.dot(&p2));
+            let xd = c1d.dot(&p1) + c1.dot(&p1d);
+            let yd = c1d.dot(&p2) + c1.dot(&p2d);
+            PlanarSample {
+                joint: j.name.clone(),
+                position: [p1.dot(&d), p2.dot(&d)],
+                angle: y.atan2(x),
+                linear_velocity: [p1d.dot(&d) + p1.dot(&dd), p2d.dot(&d) + p2.dot(&dd)],
+                angular_velocity: (x * yd - y * xd) / (x * x + y * y),
+            }
         })
         .collect()
 }

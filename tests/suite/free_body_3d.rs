@@ -14,7 +14,9 @@
 //!   analytic inertia.
 //! * A rigid slab on a tilted planar joint under gravity: a free body in
 //!   2-D, its centre of mass on the analytic parabola, its angle growing at
-//!   the initial rate, the constraints held.
+//!   the initial rate, the constraints held; and the same slab started by
+//!   `initial.planar` off the origin, turned, moving and spinning, against
+//!   the parabola and constant rate from that start.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -378,6 +380,141 @@ fn slab_on_a_planar_joint_moves_as_a_free_body_in_the_plane() {
     assert!(
         dangle <= 1e-9,
         "orientation leaves Rot(n, ωt) A₀ by {dangle:.2e} rad"
+    );
+}
+
+/// The same slab started by the scene key `initial.planar.table` (given by
+/// `--set`) off the joint origin, turned, moving and spinning: the plane
+/// axes are the joint basis of the axis z, i.e. the joint frame's x and y,
+/// J = Rot(x, 0.5). From the start (origin o₀ = J (x₀, y₀, 0), A₀ = J
+/// Rot(z, θ₀), origin velocity J (vx, vy, 0), rate ω about n = J z) the
+/// free body in the plane has the centre c(t) = c₀ + ċ₀ t + ½ g_p t² with
+/// ċ₀ = J (vx, vy, 0) + ω n × A₀ c̄, and A(t) = Rot(n, ω t) A₀ (the slab
+/// test above says why). The planar sample (the summary's `planar`
+/// section) is checked against the same reference: o = c − A c̄ along J x
+/// and J y, θ₀ + ω t, ȯ = ċ − ω n × A c̄, ω. Tolerances as above (rk4's
+/// round-off and the projection's 1e-12 per step). A start that put the
+/// position along the wrong plane axes or dropped the ω n × A₀ c̄ part of
+/// the centre's velocity misses by ≥ 0.1 m at the start, one that ignored
+/// the spin by 4 rad in 2 s.
+#[test]
+fn slab_started_by_initial_planar_follows_the_parabola_from_its_start() {
+    let (x0, y0, theta0, vx, vy, omega) = (0.3, -0.2, 0.7, 0.4, -0.3, 2.0);
+    let set = format!(
+        "initial.planar.table={{position: [{x0}, {y0}], angle: {theta0}, \
+         linear_velocity: [{vx}, {vy}], angular_velocity: {omega}}}"
+    );
+    let loaded = flexdyn::load::load_file(&data("planar_slab.urdf"), &[set]).expect("loads");
+    let initial = loaded.initial_conditions();
+    let model = loaded.model;
+    let gravity = model.gravity;
+    let c_bar = model.bodies[0].inertia.first_moment / model.bodies[0].inertia.mass;
+    let h = 1e-3;
+    let mut sim = Simulation::new(
+        model,
+        common::projected(flexdyn::integrate::Method::Rk4, h),
+        &initial,
+    )
+    .expect("assembles");
+    let layout = sim.compiled.layout.clone();
+    let j = UnitQuaternion::from_scaled_axis(Vector3::x() * 0.5);
+    let n = j * Vector3::z();
+    let a0 = j * UnitQuaternion::from_scaled_axis(Vector3::z() * theta0);
+    let c0 = j * Vector3::new(x0, y0, 0.0) + a0 * c_bar;
+    let cd0 = j * Vector3::new(vx, vy, 0.0) + (n * omega).cross(&(a0 * c_bar));
+    let g_p = gravity - n * gravity.dot(&n);
+    let a_start = sim.state.dynamics.orientation(&layout, 0);
+    assert!(a_start.angle_to(&a0) < 1e-15, "start orientation");
+    let (mut dc, mut dangle, mut dsample, mut residual) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for k in 0..=2000 {
+        if k > 0 {
+            sim.step(&Controls::NONE).expect("no divergence");
+        }
+        let snap = sim.observe(&Controls::NONE).expect("observable");
+        residual = residual
+            .max(snap.residuals.position_norm)
+            .max(snap.residuals.velocity_norm);
+        let t = k as f64 * h;
+        let a = sim.state.dynamics.orientation(&layout, 0);
+        let c = sim.state.dynamics.position(&layout, 0) + a * c_bar;
+        let c_exact = c0 + cd0 * t + g_p * (0.5 * t * t);
+        dc = dc.max((c - c_exact).norm());
+        let a_exact = UnitQuaternion::from_scaled_axis(n * (omega * t)) * a0;
+        dangle = dangle.max(a.angle_to(&a_exact));
+        // The planar sample against the same reference, in J.
+        let o = j.inverse() * (c_exact - a_exact * c_bar);
+        let od = j.inverse() * (cd0 + g_p * t - (n * omega).cross(&(a_exact * c_bar)));
+        let theta = flexdyn::dynamics::joint_coordinates::unwrap_angle(0.0, theta0 + omega * t);
+        let p = &snap.planar[0];
+        assert_eq!(p.joint, "table");
+        let off = [
+            p.position[0] - o.x,
+            p.position[1] - o.y,
+            flexdyn::dynamics::joint_coordinates::unwrap_angle(0.0, p.angle - theta),
+            p.linear_velocity[0] - od.x,
+            p.linear_velocity[1] - od.y,
+            p.angular_velocity - omega,
+        ];
+        dsample = off.iter().fold(dsample, |m, x| m.max(x.abs()));
+        if k == 0 {
+            assert!(dsample < 1e-14, "start sample {p:?}");
+        }
+    }
+    println!(
+        "planar start 2 s: centre {dc:.2e} m, angle {dangle:.2e} rad, sample {dsample:.2e}, residual {residual:.2e}"
+    );
+    assert!(residual <= 1e-9, "constraint residual {residual:.2e}");
+    assert!(dc <= 1e-9, "centre leaves the parabola by {dc:.2e} m");
+    assert!(
+        dangle <= 1e-9,
+        "orientation leaves Rot(n, ωt) A₀ by {dangle:.2e} rad"
+    );
+    assert!(
+        dsample <= 1e-9,
+        "planar sample off the reference by {dsample:.2e}"
+    );
+}
+
+/// Hostile `initial.planar` entries are errors naming the key: a non-finite
+/// number, a vector of the wrong length, an unknown joint, a joint of
+/// another kind (and a planar joint's start under `initial.floating`).
+#[test]
+fn hostile_planar_starts_name_the_key() {
+    let cases = [
+        // The YAML reader refuses .nan itself, naming the --set item.
+        ("initial.planar.table={angle: .nan}", "initial.planar.table"),
+        (
+            "initial.planar.table={position: [1]}",
+            "initial.planar.table",
+        ),
+        (
+            "initial.planar.table={linear_velocity: 1}",
+            "initial.planar.table",
+        ),
+        ("initial.planar.table={omega: 1}", "unknown field `omega`"),
+        ("initial.planar.tabel={}", "no joint named 'tabel'"),
+        (
+            "initial.floating.table={}",
+            "joint 'table' is planar, not floating",
+        ),
+    ];
+    for (set, expected) in cases {
+        let e = flexdyn::load::load_file(&data("planar_slab.urdf"), &[set.to_string()])
+            .err()
+            .unwrap_or_else(|| panic!("{set} loads"));
+        let message = e.to_string();
+        assert!(message.contains(expected), "{set}: {message}");
+    }
+    let e = flexdyn::load::load_file(
+        &data("free_beam_3d.yaml"),
+        &["initial.planar.free={angle: 1}".to_string()],
+    )
+    .err()
+    .expect("a floating joint takes no planar start");
+    let message = e.to_string();
+    assert!(
+        message.contains("initial.planar.free") && message.contains("floating, not planar"),
+        "{message}"
     );
 }
 
