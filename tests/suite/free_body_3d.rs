@@ -505,12 +505,12 @@ fn hostile_planar_starts_name_the_key() {
         let message = e.to_string();
         assert!(message.contains(expected), "{set}: {message}");
     }
-    let e = flexdyn::load::load_file(
+    let Err(e) = flexdyn::load::load_file(
         &data("free_beam_3d.yaml"),
         &["initial.planar.free={angle: 1}".to_string()],
-    )
-    .err()
-    .expect("a floating joint takes no planar start");
+    ) else {
+        panic!("a floating joint takes no planar start");
+    };
     let message = e.to_string();
     assert!(
         message.contains("initial.planar.free") && message.contains("floating, not planar"),
