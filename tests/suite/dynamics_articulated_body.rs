@@ -179,13 +179,9 @@ fn loops_flexible_links_friction_and_prescribed_joints_take_the_saddle_point_pat
     .is_some());
 }
 
-/// The recursion's velocity projection (momenta as loads) equals the
-/// saddle-point one, v − M⁻¹Gᵀ S⁻¹ G v, for velocities pushed off the
-/// tangent space at a consistent configuration.
-#[test]
-fn the_recursion_projects_velocities_like_the_saddle_point() {
-    use flexdyn::dynamics::update_kinematics_and_mass;
-    use flexdyn::integrate::projection::project_velocities;
+/// The branched tree set moving by four joint rates and run 300 steps of
+/// rk4 + projection at 1e-3 s: a consistent, moving configuration.
+fn moving_branched_tree() -> Simulation {
     let rates = [(0, 2.0), (1, -0.5), (3, 4.0), (4, -3.0)];
     let initial = InitialConditions {
         positions: BTreeMap::new(),
@@ -197,6 +193,17 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
     for _ in 0..300 {
         sim.step(&Controls::NONE).expect("no divergence");
     }
+    sim
+}
+
+/// The recursion's velocity projection (momenta as loads) equals the
+/// saddle-point one, v − M⁻¹Gᵀ S⁻¹ G v, for velocities pushed off the
+/// tangent space at a consistent configuration.
+#[test]
+fn the_recursion_projects_velocities_like_the_saddle_point() {
+    use flexdyn::dynamics::update_kinematics_and_mass;
+    use flexdyn::integrate::projection::project_velocities;
+    let mut sim = moving_branched_tree();
     // Off the tangent space by up to 0.1 (m/s, rad/s) in every coordinate.
     for (i, v) in sim.state.dynamics.v.iter_mut().enumerate() {
         *v += 0.1 * ((i as f64 * 1.7).sin());
@@ -225,17 +232,7 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
 fn the_recursion_projects_positions_like_the_saddle_point() {
     use flexdyn::integrate::projection::{project_positions, project_tree};
     use nalgebra::DVector;
-    let rates = [(0, 2.0), (1, -0.5), (3, 4.0), (4, -3.0)];
-    let initial = InitialConditions {
-        positions: BTreeMap::new(),
-        velocities: rates.iter().copied().collect(),
-        ..Default::default()
-    };
-    let mut sim = Simulation::new(branched_tree(), projected(Method::Rk4, 1e-3), &initial)
-        .expect("assembles");
-    for _ in 0..300 {
-        sim.step(&Controls::NONE).expect("no divergence");
-    }
+    let mut sim = moving_branched_tree();
     let nv = sim.state.dynamics.v.len();
     for eps in [1e-4, 1e-6] {
         let push = DVector::from_fn(nv, |i, _| eps * (1.3 * i as f64 + 0.4).sin());

@@ -384,6 +384,28 @@ fn trajectory_error(q: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
     diff / scale
 }
 
+/// A generalized-α servo hold at step `h` against `reference`: the relative
+/// trajectory error and the Newton iterations per step (printed with the
+/// factorisations and rejections).
+fn genalpha_error(
+    scene: &Path,
+    overrides: &[String],
+    joints: &[&str],
+    span: (f64, f64),
+    reference: &[Vec<f64>],
+    h: f64,
+) -> (f64, f64) {
+    let (q, c) =
+        servo_hold(scene, overrides, joints, span).unwrap_or_else(|m| panic!("h = {h}: {m}"));
+    let e = trajectory_error(&q, reference);
+    let per_step = c.newton_iterations as f64 / c.accepted as f64;
+    eprintln!(
+        "generalized_alpha h = {h:e} s: relative error {e:.3e}, {per_step:.2} Newton iterations per step, {} factorisations, {} rejected",
+        c.factorizations, c.rejected
+    );
+    (e, per_step)
+}
+
 fn with_integrator(integrator: &str, h: f64) -> Vec<String> {
     vec![
         "gravity=[0.0, -9.81, 0.0]".into(),
@@ -413,20 +435,8 @@ fn generalized_alpha_converges_with_a_servo_between_two_bodies() {
     let span = (0.01, 0.2);
     let (reference, _) = servo_hold(&scene, &with_integrator("rk4", 5e-6), &joints, span).unwrap();
     let run = |h: f64| {
-        let (q, c) = servo_hold(
-            &scene,
-            &with_integrator("generalized_alpha", h),
-            &joints,
-            span,
-        )
-        .unwrap_or_else(|m| panic!("h = {h}: {m}"));
-        let e = trajectory_error(&q, &reference);
-        let per_step = c.newton_iterations as f64 / c.accepted as f64;
-        eprintln!(
-            "generalized_alpha h = {h:e} s: relative error {e:.3e}, {per_step:.2} Newton iterations per step, {} factorisations, {} rejected",
-            c.factorizations, c.rejected
-        );
-        (e, per_step)
+        let overrides = with_integrator("generalized_alpha", h);
+        genalpha_error(&scene, &overrides, &joints, span, &reference, h)
     };
     let (coarse, per_step) = run(1e-3);
     let (fine, _) = run(5e-4);
@@ -459,15 +469,8 @@ fn generalized_alpha_converges_with_a_servo_to_the_ground() {
     };
     let (reference, _) = servo_hold(&scene, &overrides("rk4", 5e-6), &joints, span).unwrap();
     let run = |h: f64| {
-        let (q, c) = servo_hold(&scene, &overrides("generalized_alpha", h), &joints, span)
-            .unwrap_or_else(|m| panic!("h = {h}: {m}"));
-        let e = trajectory_error(&q, &reference);
-        let per_step = c.newton_iterations as f64 / c.accepted as f64;
-        eprintln!(
-            "generalized_alpha h = {h:e} s: relative error {e:.3e}, {per_step:.2} Newton iterations per step, {} factorisations, {} rejected",
-            c.factorizations, c.rejected
-        );
-        (e, per_step)
+        let overrides = overrides("generalized_alpha", h);
+        genalpha_error(&scene, &overrides, &joints, span, &reference, h)
     };
     let (fine, per_step) = run(1e-4);
     let (coarse, _) = run(2.5e-4);
