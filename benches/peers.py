@@ -214,10 +214,10 @@ def mujoco_chain_at(n, h, repeats):
     return best(once, repeats)
 
 
-def mujoco_chain(n, repeats):
-    """(CPU s per step, joint 1 at DURATION) of MuJoCo's RK4 at STEP."""
-    cost, q = mujoco_chain_at(n, STEP, repeats)
-    return cost * STEP, q[0]
+def mujoco_chain(n, repeats, h=STEP):
+    """(CPU s per step, joint 1 at DURATION) of MuJoCo's RK4 at step h."""
+    cost, q = mujoco_chain_at(n, h, repeats)
+    return cost * h, q[0]
 
 
 def work_precision(n, scene, repeats):
@@ -386,14 +386,19 @@ def main():
             scene = Path(tmp) / f"chain{n}.yaml"
             scene.write_text(f"robot: {urdf.name}\ngravity: [0, -9.81, 0]\neffects: [gravity]\n"
                              f"solver: {{integrator: rk4, step: {STEP}}}\n")
-            mj_cost, mj_q = mujoco_chain(n, args.repeats)
-            for stab in ("projection", "none"):
-                cost, s = best(lambda: flexdyn_run(scene, [f"solver.stabilization={stab}"]),
-                               args.repeats)
-                q = s["joints"]["j1"]["position"]
-                rows.append((f"rigid chain N={n}", f"flexdyn rk4 + {stab}", cost, mj_cost / cost,
-                             f"joint 1 at 1 s: {q:.9f} (MuJoCo {mj_q:.9f}, diff {abs(q - mj_q):.1e})"))
-            rows.append((f"rigid chain N={n}", "MuJoCo RK4", mj_cost, 1.0, ""))
+            # At STEP, and at the 1e-3 s a user would choose (where the
+            # position projection has to correct some steps).
+            for h in (STEP, 1e-3):
+                mj_cost, mj_q = mujoco_chain(n, args.repeats, h)
+                label = f"rigid chain N={n}" + ("" if h == STEP else f" h={h:g}")
+                for stab in ("projection", "none"):
+                    over = [f"solver.stabilization={stab}", f"solver.step={h}"]
+                    cost, s = best(lambda: flexdyn_run(scene, over), args.repeats)
+                    q = s["joints"]["j1"]["position"]
+                    rows.append((label, f"flexdyn rk4 + {stab}", cost, mj_cost / cost,
+                                 f"joint 1 at 1 s: {q:.9f} (MuJoCo {mj_q:.9f}, "
+                                 f"diff {abs(q - mj_q):.1e})"))
+                rows.append((label, "MuJoCo RK4", mj_cost, 1.0, ""))
             work_precision(n, scene, args.repeats)
         loop_rows = n_four_bar_rows(tmp, args.repeats)
     scene = ROOT / "config" / "scenes" / "flexible_pendulum.yaml"
@@ -403,11 +408,20 @@ def main():
     example_tip = None
     for loose, label in ((True, "Newton tol 1e-6 (its example)"), (False, "default Newton")):
         ex_cost, ex_tip = exudyn_pendulum(STEP, loose, args.repeats if loose else 1)
+        if loose:
+            example_cost = ex_cost
         example_tip = example_tip or ex_tip
         rows.append(("flexible pendulum", f"Exudyn ANCF-16 gen-α, {label}", ex_cost,
                      ex_cost / cost, f"tip at {PENDULUM_TIME:g} s: ({ex_tip[0]:.6f}, {ex_tip[1]:.6f})"))
     rows.append(("flexible pendulum", "flexdyn 4 modes rk4 + projection", cost, 1.0,
                  f"tip at {PENDULUM_TIME:g} s: ({tip[0]:.6f}, {tip[1]:.6f})"))
+    # The same pendulum with 8 clamped modes (the issue's case), its cost
+    # against the example-settings Exudyn row (ratio: Exudyn / this row).
+    cost8, s8 = best(lambda: flexdyn_run(scene, [f"solver.step={STEP}", "modes=8"], PENDULUM_TIME),
+                     args.repeats)
+    tip8 = flexdyn_tip(s8)
+    rows.append(("flexible pendulum", "flexdyn 8 modes rk4 + projection", cost8,
+                 example_cost / cost8, f"tip at {PENDULUM_TIME:g} s: ({tip8[0]:.6f}, {tip8[1]:.6f})"))
     print_rows(rows + loop_rows)
     if args.converged:
         converged_pendulum(tip, example_tip)
@@ -418,7 +432,9 @@ def print_rows(rows):
     for scene, prog, c, ratio, note in rows:
         print(f"{scene:20} {prog:40} {c * 1e6:9.2f} {ratio:7.2f}  {note}")
     print("ratio: for the chains, MuJoCo's cost / this row's (1 = parity); for the "
-          "pendulum, this row's cost / flexdyn's (Exudyn rows: how many times flexdyn is faster); "
+          "pendulum, this row's cost / flexdyn 4 modes' (Exudyn rows: how many times flexdyn is "
+          "faster), and for flexdyn 8 modes Exudyn's (its example's settings) / this row's (≥ 10 is "
+          "the target); "
           "for the N-four-bars, this row's cost / MuJoCo's (flexdyn rows: ≤ 2 is the target)")
 
 
