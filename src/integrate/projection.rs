@@ -101,35 +101,49 @@ pub fn project_evaluated_velocities(state: &mut State, ws: &mut Workspace) {
     ws.constraints.gdot = gdot;
 }
 
-/// The projection of a tree of rigid bodies (`ws.articulated`), without the
-/// saddle-point factorisation: the joints' position errors are checked at
-/// the kinematics of `state`; while they are outside tolerance the
-/// positions take the recursion's Gauss–Newton step
-/// (`ArticulatedTree::position_correction`, the same mass-weighted step as
-/// `project_positions` up to O(|g|²)); then the velocities are projected by
-/// the recursion (`ArticulatedTree::project_velocities`, the same
-/// mass-weighted projection) and one evaluation of the constraint values
-/// gives the reported residual max |g| (should round-off put it above
-/// tolerance where the joints' errors were not, the iteration goes on).
+/// The projection after a step on the workspace's solver path
+/// (`Compiled::path`, decided once when compiling): on the articulated-body
+/// path the tree's own projection (`project_tree`), else the saddle-point
+/// Gauss–Newton iteration (`project_positions`) followed by the velocity
+/// projection at the positions it evaluated last
+/// (`project_evaluated_velocities`), which leaves ġ of the projected v.
 /// Afterwards the workspace holds the kinematics and the constraint values
-/// (not G) of the projected state, as monitoring needs.
-pub fn project_tree(
+/// of the projected state (and G on the saddle-point path), as monitoring
+/// needs.
+pub fn project(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     tolerance: f64,
     max_iterations: usize,
 ) -> Result<ProjectionReport, IntegrateError> {
-    let mut tree = ws
-        .articulated
-        .take()
-        .expect("project_tree needs the articulated-body recursion");
-    let report = project_tree_with(&mut tree, model, state, ws, tolerance, max_iterations);
-    ws.articulated = Some(tree);
-    report
+    match ws.articulated.take() {
+        Some(mut tree) => {
+            let report = project_tree(&mut tree, model, state, ws, tolerance, max_iterations);
+            ws.articulated = Some(tree);
+            report
+        }
+        None => {
+            let report = project_positions(model, state, ws, tolerance, max_iterations)?;
+            project_evaluated_velocities(state, ws);
+            Ok(report)
+        }
+    }
 }
 
-fn project_tree_with(
+/// The projection of a tree of rigid bodies (`tree`, lent out of
+/// `ws.articulated`), without the saddle-point factorisation: the joints'
+/// position errors are checked at the kinematics of `state`; while they
+/// are outside tolerance the positions take the recursion's Gauss–Newton
+/// step (`ArticulatedTree::position_correction`, the same mass-weighted
+/// step as `project_positions` up to O(|g|²)); then the velocities are
+/// projected by the recursion (`ArticulatedTree::project_velocities`, the
+/// same mass-weighted projection) and one evaluation of the constraint
+/// values gives the reported residual max |g| (should round-off put it
+/// above tolerance where the joints' errors were not, the iteration goes
+/// on). Afterwards the workspace holds the kinematics and the constraint
+/// values (not G) of the projected state.
+fn project_tree(
     tree: &mut ArticulatedTree,
     model: &Model,
     state: &mut State,

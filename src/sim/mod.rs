@@ -30,7 +30,7 @@ use crate::dynamics::{
     forward_observing, update_kinematics_and_constraint_values, update_kinematics_and_constraints,
     update_kinematics_and_mass, Compiled, DynamicsError, Loads, Stabilization, Workspace,
 };
-use crate::integrate::projection::{project_evaluated_velocities, project_positions, project_tree};
+use crate::integrate::projection::project;
 use crate::integrate::{integrator_for, Method};
 use crate::model::Model;
 
@@ -263,17 +263,7 @@ impl Simulation {
                     max_iterations,
                 } => {
                     let (model, state, ws) = (&self.model, &mut *dynamics, &mut self.ws);
-                    let r = if ws.compiled.articulated_body() {
-                        project_tree(model, state, ws, tolerance, max_iterations)?
-                    } else {
-                        let r = project_positions(model, state, ws, tolerance, max_iterations)?;
-                        // project_positions evaluated the constraints at
-                        // these positions and velocities: the velocity
-                        // projection reuses them, and leaves ġ of the
-                        // projected v.
-                        project_evaluated_velocities(state, ws);
-                        r
-                    };
+                    let r = project(model, state, ws, tolerance, max_iterations)?;
                     self.stats.projection_iterations = r.iterations;
                     evaluated = true;
                     Ok(())

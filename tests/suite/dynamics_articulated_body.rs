@@ -222,17 +222,21 @@ fn the_recursion_projects_velocities_like_the_saddle_point() {
     );
 }
 
-/// The tree's position projection (the recursion's Gauss–Newton step,
-/// `project_tree`) against the saddle-point Gauss–Newton iteration
+/// The tree's position projection (the recursion's Gauss–Newton step, which
+/// `project` takes on the articulated-body path) against the saddle-point Gauss–Newton iteration
 /// (`project_positions`, Δ = −M⁻¹Gᵀ(G M⁻¹ Gᵀ)⁻¹ g) from configurations pushed
 /// off the manifold by ε in every coordinate: both end within tolerance, and
 /// they agree to O(ε²) (the two steps differ only at second order in g:
 /// docs/theory.md §9), here within ε² (lengths ≈ 1 m).
 #[test]
 fn the_recursion_projects_positions_like_the_saddle_point() {
-    use flexdyn::integrate::projection::{project_positions, project_tree};
+    use flexdyn::integrate::projection::{project, project_positions};
     use nalgebra::DVector;
     let mut sim = moving_branched_tree();
+    assert!(
+        sim.ws.compiled.articulated_body(),
+        "the tree takes the articulated-body path"
+    );
     let nv = sim.state.dynamics.v.len();
     for eps in [1e-4, 1e-6] {
         let push = DVector::from_fn(nv, |i, _| eps * (1.3 * i as f64 + 0.4).sin());
@@ -243,8 +247,7 @@ fn the_recursion_projects_positions_like_the_saddle_point() {
             .expect("saddle-point projection");
         assert!(r.converged && r.iterations >= 1, "saddle point: {r:?}");
         let mut tree = off.clone();
-        let r =
-            project_tree(&sim.model, &mut tree, &mut sim.ws, 1e-12, 10).expect("tree projection");
+        let r = project(&sim.model, &mut tree, &mut sim.ws, 1e-12, 10).expect("tree projection");
         assert!(r.converged && r.iterations >= 1, "tree: {r:?}");
         assert!(r.residual <= 1e-12, "tree residual {:.2e}", r.residual);
         let moved = (&tree.q - &off.q).amax();
