@@ -36,8 +36,8 @@ use crate::model::{Attachment, JointKind, Model, Profile};
 use super::friction::FrictionMode;
 
 use super::kinematics::{
-    add_point_row, add_point_row_with, add_vector_row, frame_kinematics, BodyKinematics,
-    FrameKinematics,
+    add_point_row, add_point_row_with, add_vector_row, frame_kinematics, node_shapes,
+    BodyKinematics, FrameKinematics,
 };
 
 /// The equations of one joint (and its prescribed-position drive, if any).
@@ -97,25 +97,29 @@ impl ConstraintValues {
     }
 }
 
-/// A joint-frame direction d carried by a frame: world value, velocity,
-/// velocity-dependent acceleration, deformed and undeformed body-frame values.
+/// A joint-frame direction d carried by a frame: world value, velocity and
+/// velocity-dependent acceleration. Its body-frame values (deformed and
+/// undeformed) only enter the Jacobian, so `vector_row` forms them from `d`
+/// when a body column is written.
 #[derive(Debug, Clone, Copy)]
 struct AttachedVector {
+    d: Vector3<f64>,
     world: Vector3<f64>,
     vel: Vector3<f64>,
     acc_v: Vector3<f64>,
-    body: Vector3<f64>,
-    reference: Vector3<f64>,
+}
+
+/// Σ_k v_k d_k: the combination of a frame's three axis vectors.
+fn comb(v: &[Vector3<f64>; 3], d: &Vector3<f64>) -> Vector3<f64> {
+    v[0] * d[0] + v[1] * d[1] + v[2] * d[2]
 }
 
 fn attached(fk: &FrameKinematics, d: &Vector3<f64>) -> AttachedVector {
-    let comb = |v: &[Vector3<f64>; 3]| v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
     AttachedVector {
-        world: comb(&fk.axes),
-        vel: comb(&fk.axes_vel),
-        acc_v: comb(&fk.axes_acc_v),
-        body: comb(&fk.axes_body),
-        reference: comb(&fk.axes_ref),
+        d: *d,
+        world: comb(&fk.axes, d),
+        vel: comb(&fk.axes_vel, d),
+        acc_v: comb(&fk.axes_acc_v, d),
     }
 }
 
@@ -124,7 +128,7 @@ struct RowWriter<'a> {
     model: &'a Model,
     bodies: &'a [BodyKinematics],
     sides: [&'a Attachment; 2],
-    frames: [FrameKinematics; 2],
+    frames: &'a [FrameKinematics; 2],
     /// None: values only (g, ġ, ∂g/∂t, γ), the Jacobian left as it is.
     jacobian_t: Option<&'a mut [Option<DMatrix<f64>>; 2]>,
     out: &'a mut ConstraintValues,
@@ -183,12 +187,20 @@ impl RowWriter<'_> {
     fn vector_row(&mut self, side: usize, v: &AttachedVector, c: &Vector3<f64>) {
         let column = side_column(&mut self.jacobian_t, &self.sides, side, self.local);
         if let Some((b, col)) = column {
+            let fk = &self.frames[side];
+            let body = comb(&fk.axes_body, &v.d);
+            // The undeformed value only enters the modal part, which a
+            // frame not at a flexible node has not (and there ē = c̄).
+            let reference = match node_shapes(self.model, self.sides[side]) {
+                Some(_) => comb(&fk.axes_ref, &v.d),
+                None => body,
+            };
             add_vector_row(
                 self.model,
                 &self.bodies[b],
                 self.sides[side],
-                &v.body,
-                &v.reference,
+                &body,
+                &reference,
                 c,
                 col,
             );
@@ -212,7 +224,8 @@ impl RowWriter<'_> {
         let [a1, a2, a] = *basis;
         let (th, thd, thdd) = s;
         if kind == JointKind::Prismatic {
-            self.translation(&a, s);
+            let u = attached(&self.frames[PARENT], &a);
+            self.translation(&u, s);
         } else {
             let (sn, cs) = th.sin_cos();
             let du = -a2 * sn - a1 * cs;
@@ -248,42 +261,39 @@ impl RowWriter<'_> {
         let u = attached(&fp, dp);
         let w = attached(&fc, dc);
         let ut = attached(&fp, dp_t);
-        let utt = attached(&fp, dp_tt);
+        let utt = comb(&fp.axes, dp_tt);
         self.vector_row(PARENT, &u, &w.world);
         self.vector_row(CHILD, &w, &u.world);
         let g = u.world.dot(&w.world);
         let g_t = ut.world.dot(&w.world);
         let udot = u.vel + ut.world;
         let gdot = udot.dot(&w.world) + u.world.dot(&w.vel);
-        let uacc = u.acc_v + 2.0 * ut.vel + utt.world;
+        let uacc = u.acc_v + 2.0 * ut.vel + utt;
         let gamma = -(uacc.dot(&w.world) + 2.0 * udot.dot(&w.vel) + u.world.dot(&w.acc_v));
         self.finish(g, gdot, g_t, gamma);
     }
 
     /// `perpendicular` with a constant parent vector (dp_t = dp_tt = 0), the
     /// rows of the joints themselves: the same terms without the (zero)
-    /// time-derivative ones, ∂g/∂t = 0.
-    fn perpendicular_fixed(&mut self, dp: &Vector3<f64>, dc: &Vector3<f64>) {
-        let [fp, fc] = self.frames;
-        let u = attached(&fp, dp);
-        let w = attached(&fc, dc);
-        self.vector_row(PARENT, &u, &w.world);
-        self.vector_row(CHILD, &w, &u.world);
+    /// time-derivative ones, ∂g/∂t = 0. `u` = p(dp) and `w` = c(dc) come
+    /// from the caller, which shares them between the joint's rows.
+    fn perpendicular_fixed(&mut self, u: &AttachedVector, w: &AttachedVector) {
+        self.vector_row(PARENT, u, &w.world);
+        self.vector_row(CHILD, w, &u.world);
         let g = u.world.dot(&w.world);
         let gdot = u.vel.dot(&w.world) + u.world.dot(&w.vel);
         let gamma = -(u.acc_v.dot(&w.world) + 2.0 * u.vel.dot(&w.vel) + u.world.dot(&w.acc_v));
         self.finish(g, gdot, 0.0, gamma);
     }
 
-    /// d·u − s(t) = 0, d = P_c − P_p, u = p(dp); `s` = (s, ṡ, s̈).
-    fn translation(&mut self, dp: &Vector3<f64>, s: (f64, f64, f64)) {
+    /// d·u − s(t) = 0, d = P_c − P_p, u = p(dp) given; `s` = (s, ṡ, s̈).
+    fn translation(&mut self, u: &AttachedVector, s: (f64, f64, f64)) {
         let [fp, fc] = self.frames;
-        let u = attached(&fp, dp);
         let d = fc.pos - fp.pos;
         let ddot = fc.vel - fp.vel;
         self.point_row(CHILD, &u.world);
         self.point_row(PARENT, &-u.world);
-        self.vector_row(PARENT, &u, &d);
+        self.vector_row(PARENT, u, &d);
         let g = d.dot(&u.world) - s.0;
         let gdot = ddot.dot(&u.world) + d.dot(&u.vel) - s.1;
         let gamma =
@@ -318,36 +328,44 @@ pub fn evaluate_constraints(
             model,
             bodies,
             sides: [&joint.parent, &joint.child],
-            frames,
+            frames: &frames,
             jacobian_t: jacobian.then_some(&mut block.jacobian_t),
             out,
             row: block.row0,
             local: 0,
         };
+        // Each attached vector once per joint, shared by the rows using it.
+        let [fp, fc] = &frames;
         match joint.kind {
             JointKind::Revolute | JointKind::Continuous => {
                 (0..3).for_each(|i| w.point_coincidence(i));
-                w.perpendicular_fixed(&a1, &a);
-                w.perpendicular_fixed(&a2, &a);
+                let c_a = attached(&fc, &a);
+                w.perpendicular_fixed(&attached(&fp, &a1), &c_a);
+                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
             }
             JointKind::Prismatic => {
-                w.translation(&a1, (0.0, 0.0, 0.0));
-                w.translation(&a2, (0.0, 0.0, 0.0));
-                w.perpendicular_fixed(&a1, &a);
-                w.perpendicular_fixed(&a2, &a);
-                w.perpendicular_fixed(&a1, &a2);
+                let (p_a1, p_a2) = (attached(&fp, &a1), attached(&fp, &a2));
+                let c_a = attached(&fc, &a);
+                w.translation(&p_a1, (0.0, 0.0, 0.0));
+                w.translation(&p_a2, (0.0, 0.0, 0.0));
+                w.perpendicular_fixed(&p_a1, &c_a);
+                w.perpendicular_fixed(&p_a2, &c_a);
+                w.perpendicular_fixed(&p_a1, &attached(&fc, &a2));
             }
             JointKind::Fixed => {
                 (0..3).for_each(|i| w.point_coincidence(i));
-                w.perpendicular_fixed(&a1, &a);
-                w.perpendicular_fixed(&a2, &a);
-                w.perpendicular_fixed(&a1, &a2);
+                let p_a1 = attached(&fp, &a1);
+                let c_a = attached(&fc, &a);
+                w.perpendicular_fixed(&p_a1, &c_a);
+                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
+                w.perpendicular_fixed(&p_a1, &attached(&fc, &a2));
             }
             JointKind::Spherical => (0..3).for_each(|i| w.point_coincidence(i)),
             JointKind::Planar => {
-                w.translation(&a, (0.0, 0.0, 0.0));
-                w.perpendicular_fixed(&a1, &a);
-                w.perpendicular_fixed(&a2, &a);
+                w.translation(&attached(&fp, &a), (0.0, 0.0, 0.0));
+                let c_a = attached(&fc, &a);
+                w.perpendicular_fixed(&attached(&fp, &a1), &c_a);
+                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
             }
             JointKind::Floating => {}
         }
