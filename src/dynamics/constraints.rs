@@ -29,6 +29,8 @@
 //! prescribed coordinate; while it slips the row is empty (G row, g, γ = 0),
 //! which the factorisation drops as a zero pivot, so its λ is 0.
 
+use std::borrow::Cow;
+
 use nalgebra::{DMatrix, DVector, DVectorViewMut, Vector3};
 
 use crate::model::{Attachment, JointKind, Model, Profile};
@@ -121,6 +123,29 @@ fn attached(fk: &FrameKinematics, d: &Vector3<f64>) -> AttachedVector {
         vel: comb(&fk.axes_vel, d),
         acc_v: comb(&fk.axes_acc_v, d),
     }
+}
+
+/// The attachment as the rows see it. A frame at a node whose mode shapes
+/// are exactly zero (a clamped node: Φ_t = Φ_r = 0) has s̄ = s̄₀ and ē = c̄
+/// at every deformation and zero modal Jacobian columns (docs/theory.md §1),
+/// so it is evaluated as a rigid attachment: the same values without the
+/// products with Φ.
+fn rows_view<'m>(model: &Model, att: &'m Attachment) -> Cow<'m, Attachment> {
+    match node_shapes(model, att) {
+        Some((phi_t, phi_r)) if zero(phi_t.as_slice()) && zero(phi_r.as_slice()) => {
+            Cow::Owned(Attachment {
+                link: String::new(),
+                node: None,
+                ..*att
+            })
+        }
+        _ => Cow::Borrowed(att),
+    }
+}
+
+/// Every entry exactly 0.
+fn zero(values: &[f64]) -> bool {
+    values.iter().all(|x| *x == 0.0)
 }
 
 /// Writes the equations of one block row by row.
@@ -319,15 +344,17 @@ pub fn evaluate_constraints(
                 jac.as_mut_slice().fill(0.0);
             }
         }
+        let parent = rows_view(model, &joint.parent);
+        let child = rows_view(model, &joint.child);
         let frames = [
-            frame_kinematics(model, bodies, &joint.parent),
-            frame_kinematics(model, bodies, &joint.child),
+            frame_kinematics(model, bodies, &parent),
+            frame_kinematics(model, bodies, &child),
         ];
         let [a1, a2, a] = block.basis;
         let mut w = RowWriter {
             model,
             bodies,
-            sides: [&joint.parent, &joint.child],
+            sides: [&parent, &child],
             frames: &frames,
             jacobian_t: jacobian.then_some(&mut block.jacobian_t),
             out,
