@@ -283,9 +283,9 @@ impl RowWriter<'_> {
         dp_tt: &Vector3<f64>,
     ) {
         let [fp, fc] = self.frames;
-        let u = attached(&fp, dp);
-        let w = attached(&fc, dc);
-        let ut = attached(&fp, dp_t);
+        let u = attached(fp, dp);
+        let w = attached(fc, dc);
+        let ut = attached(fp, dp_t);
         let utt = comb(&fp.axes, dp_tt);
         self.vector_row(PARENT, &u, &w.world);
         self.vector_row(CHILD, &w, &u.world);
@@ -366,33 +366,33 @@ pub fn evaluate_constraints(
         match joint.kind {
             JointKind::Revolute | JointKind::Continuous => {
                 (0..3).for_each(|i| w.point_coincidence(i));
-                let c_a = attached(&fc, &a);
-                w.perpendicular_fixed(&attached(&fp, &a1), &c_a);
-                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
+                let c_a = attached(fc, &a);
+                w.perpendicular_fixed(&attached(fp, &a1), &c_a);
+                w.perpendicular_fixed(&attached(fp, &a2), &c_a);
             }
             JointKind::Prismatic => {
-                let (p_a1, p_a2) = (attached(&fp, &a1), attached(&fp, &a2));
-                let c_a = attached(&fc, &a);
+                let (p_a1, p_a2) = (attached(fp, &a1), attached(fp, &a2));
+                let c_a = attached(fc, &a);
                 w.translation(&p_a1, (0.0, 0.0, 0.0));
                 w.translation(&p_a2, (0.0, 0.0, 0.0));
                 w.perpendicular_fixed(&p_a1, &c_a);
                 w.perpendicular_fixed(&p_a2, &c_a);
-                w.perpendicular_fixed(&p_a1, &attached(&fc, &a2));
+                w.perpendicular_fixed(&p_a1, &attached(fc, &a2));
             }
             JointKind::Fixed => {
                 (0..3).for_each(|i| w.point_coincidence(i));
-                let p_a1 = attached(&fp, &a1);
-                let c_a = attached(&fc, &a);
+                let p_a1 = attached(fp, &a1);
+                let c_a = attached(fc, &a);
                 w.perpendicular_fixed(&p_a1, &c_a);
-                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
-                w.perpendicular_fixed(&p_a1, &attached(&fc, &a2));
+                w.perpendicular_fixed(&attached(fp, &a2), &c_a);
+                w.perpendicular_fixed(&p_a1, &attached(fc, &a2));
             }
             JointKind::Spherical => (0..3).for_each(|i| w.point_coincidence(i)),
             JointKind::Planar => {
-                w.translation(&attached(&fp, &a), (0.0, 0.0, 0.0));
-                let c_a = attached(&fc, &a);
-                w.perpendicular_fixed(&attached(&fp, &a1), &c_a);
-                w.perpendicular_fixed(&attached(&fp, &a2), &c_a);
+                w.translation(&attached(fp, &a), (0.0, 0.0, 0.0));
+                let c_a = attached(fc, &a);
+                w.perpendicular_fixed(&attached(fp, &a1), &c_a);
+                w.perpendicular_fixed(&attached(fp, &a2), &c_a);
             }
             JointKind::Floating => {}
         }
