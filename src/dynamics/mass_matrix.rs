@@ -275,7 +275,11 @@ impl BodyMassFactor {
     pub fn factor_unit_modal(&mut self, m: &DMatrix<f64>) -> bool {
         let nm = self.nm;
         debug_assert_eq!((m.nrows(), m.ncols()), (6 + nm, 6 + nm));
-        debug_assert!(m.view((6, 6), (nm, nm)) == DMatrix::identity(nm, nm));
+        // Checked entry by entry: a debug check must not allocate either
+        // (tests/no_alloc.rs runs in the dev profile).
+        debug_assert!(
+            (0..nm).all(|a| (0..nm).all(|b| m[(6 + a, 6 + b)] == if a == b { 1.0 } else { 0.0 }))
+        );
         self.valid = false;
         self.unit_modal = true;
         self.copy_m_fr(m);
